@@ -64,17 +64,47 @@ DubinsPath as_path(const DubinsSegment& seg) {
   return p;
 }
 
+// An arc of signed curvature `kappa` (0: a line) from `from`, `length` long.
+DubinsSegment arc_from(const Pose& from, double kappa, double length) {
+  DubinsSegment seg;
+  seg.start = from;
+  seg.length = length;
+  if (kappa == 0.0) {
+    seg.kind = SegmentKind::Straight;
+  } else {
+    seg.kind = kappa > 0 ? SegmentKind::Left : SegmentKind::Right;
+    seg.radius = 1.0 / std::abs(kappa);
+    seg.sweep = kappa * length;
+    seg.centre = from.p + (1.0 / kappa) * Point{-std::sin(from.theta), std::cos(from.theta)};
+  }
+  seg.end = pose_at(seg, length);
+  return seg;
+}
+
 // Poses along a branch at which sub-branches may leave (the same sampling for planning and
 // for cutting, so positions agree).
 constexpr double kBranchPoseStep = 2.0;
 
+// A branch (paper IV.D, S sections): legs driven one after the other from a pose of a
+// neighbouring trajectory, then retraced. Either a single tangent arc ending on the curve,
+// or a pass: a Dubins approach onto a circle of radius Rmin tangent to the curve, followed
+// past the tangent point for as long as it stays in waste.
 struct Branch {
-  DubinsPath path;
+  std::vector<DubinsPath> legs;
   int section = -1;
-  // Branches leaving from this one's trajectory, by index into its sampled poses: a blade
-  // that has cut into a thin wedge along its axis can reach its sides from there.
+  // Branches leaving from this one's trajectory, by index into branch_poses(legs): a blade
+  // that has cut into a thin wedge can reach its sides from there.
   std::vector<std::pair<size_t, Branch>> subs;
 };
+
+std::vector<Pose> branch_poses(const std::vector<DubinsPath>& legs) {
+  std::vector<Pose> out;
+  for (const DubinsPath& leg : legs) {
+    const std::vector<Pose> poses = sample(leg, kBranchPoseStep, 0.01);
+    out.insert(out.end(), poses.begin() + (out.empty() ? 0 : 1), poses.end());
+  }
+  return out;
+}
 
 // One tail: the stretch from the last on-closure sample into a dead end next to an S run.
 struct Tail {
@@ -273,9 +303,9 @@ class Solver {
     const size_t here = path_.kerf_stack().size() - 1;
     mark(b.section, 0);
     if (b.subs.empty()) {
-      path_.dubins(b.path, MoveKind::S, b.section);
+      for (const DubinsPath& leg : b.legs) path_.dubins(leg, MoveKind::S, b.section);
     } else {
-      const std::vector<Pose> poses = sample(b.path, kBranchPoseStep, 0.01);
+      const std::vector<Pose> poses = branch_poses(b.legs);
       for (size_t k = 1; k < poses.size(); ++k) {
         const double ds = geometry::distance(poses[k - 1].p, poses[k].p);
         const double kappa = ds > 0 ? (poses[k].theta - poses[k - 1].theta) / ds : 0.0;
@@ -316,160 +346,228 @@ class Solver {
     last_section_ = in_.sample_section[tail.samples.front()];
   }
 
-  // Branches for the S run between two tails. Corners first (a cusp is reached along the
-  // bisector of its waste wedge, by a Dubins path), then every point left uncovered, at most
-  // one branch per sample step: the shortest branch from any pose of either tail that stays
-  // in waste. What stays uncovered between branches is reported by the coverage pass.
+  // Branches for the S run between two tails, chosen greedily: for the first point not yet
+  // cut, the feasible branch that cuts the most new curve per mm of travel (out and back).
+  // Branches leave from poses of either tail or of branches already chosen (sub-branches).
+  // Candidates: a corner is reached along the bisector of its waste wedge (a Dubins path);
+  // any point by a single arc tangent to a pose and ending on it; and a stretch that bends
+  // towards the material tighter than Rmin by a pass along the circle of radius Rmin tangent
+  // to it, which clears the curve on both sides of the tangent point and so cuts a long
+  // stretch at once. Where nothing cuts more than the saw-tooth pitch, the next target is a
+  // pitch on; what stays uncovered is reported by the coverage pass.
   void plan_branches(const LoopSections::Run& run, Tail* before, Tail* after) {
-    std::vector<size_t> run_samples;
-    for (size_t k = run.first;; k = (k + 1) % n_) {
-      run_samples.push_back(k);
-      if (k == run.last) break;
-    }
     const Curve& curve = *in_.curve;
     const double s_begin = smp_[run.first].s;
-    double s_len = std::fmod(smp_[run.last].s - s_begin + curve.length(), curve.length());
+    const double s_len = std::fmod(smp_[run.last].s - s_begin + curve.length(), curve.length());
     const double cover = 0.8 * cfg_.coverage_tol;
     const double reach = 3.0 * cfg_.rmin;
-    std::vector<std::vector<Point>> chosen;  // sampled branches, for coverage
-    struct Candidate {
-      Tail* tail;
-      size_t pos;
-      DubinsPath path;
-      long origin = -1;  // >= 0: leaves from origins[origin], a pose on a corner branch
-    };
-    auto try_candidates = [&](std::vector<Candidate>& cands, int section, size_t max_tries) {
-      std::sort(cands.begin(), cands.end(),
-                [](const Candidate& a, const Candidate& b) { return a.path.length < b.path.length; });
-      size_t tries = 0;
-      for (const Candidate& c : cands) {
-        if (++tries > max_tries) break;
-        const auto poses = sample(c.path, 5.0, 0.25 * cfg_.waste_tol);
-        std::vector<Point> pts;
-        for (const Pose& p : poses) pts.push_back(p.p);
-        if (!waste_.polyline_in_waste(pts)) continue;
-        c.tail->branches[c.pos].push_back({c.path, section, {}});
-        chosen.push_back(std::move(pts));
-        return true;
-      }
-      return false;
-    };
-    // Corners: arrive along the bisector of the waste wedge.
-    for (size_t k : run_samples) {
-      const Sample& sm = smp_[k];
-      if (!sm.corner) continue;
-      const double bisector = sm.theta_in + 0.5 * std::remainder(sm.theta_out + kPi - sm.theta_in, 2 * kPi);
-      const Pose goal{sm.p, bisector};
-      std::vector<Candidate> cands;
-      for (Tail* tail : {before, after}) {
-        if (!tail) continue;
-        for (size_t pos = 0; pos < tail->samples.size(); ++pos) {
-          const Pose from = pose_of(tail->samples[pos], tail->dir);
-          if (geometry::distance(from.p, sm.p) > reach) continue;
-          for (const DubinsPath& p : words_for(from, goal)) cands.push_back({tail, pos, p});
+    const double chord_tol = 0.25 * cfg_.waste_tol;
+    const int sec = in_.sample_section[run.first];
+    const double stop_cost = 2.0 * cfg_.coverage_tol + 10.0;  // a stop and a reversal, in mm
+
+    // The curve of the run at a fine spacing, and which of it is cut.
+    const double fine = 0.5 * cover;
+    const size_t steps = std::max<size_t>(1, static_cast<size_t>(std::ceil(s_len / fine)));
+    auto s_of = [&](size_t i) { return s_begin + s_len * static_cast<double>(i) / static_cast<double>(steps); };
+    std::vector<Point> pts_fine(steps + 1);
+    std::vector<bool> done(steps + 1, false);
+    for (size_t i = 0; i <= steps; ++i) pts_fine[i] = curve.point_at(s_of(i));
+    // Fine points within `cover` of a sampled path.
+    auto covered_by = [&](const std::vector<Point>& pts) {
+      std::vector<size_t> out;
+      if (pts.empty()) return out;
+      geometry::BBox box;
+      for (Point p : pts) box.add(p);
+      for (size_t i = 0; i <= steps; ++i) {
+        const Point q = pts_fine[i];
+        if (q.x < box.xmin - cover || q.x > box.xmax + cover || q.y < box.ymin - cover ||
+            q.y > box.ymax + cover)
+          continue;
+        for (size_t j = 0; j < pts.size(); ++j) {
+          const Point a = pts[j], d = (j + 1 < pts.size() ? pts[j + 1] : a) - a;
+          const double len2 = geometry::dot(d, d);
+          const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
+          if (geometry::distance(q, a + u * d) <= cover) {
+            out.push_back(i);
+            break;
+          }
         }
       }
-      try_candidates(cands, in_.sample_section[k], cands.size());
-    }
-    // Poses along the corner branches: sub-branches may leave from them.
-    struct Origin {
+      return out;
+    };
+
+    // Chosen branches, as a forest: roots leave from a tail pose, the others from a pose of
+    // their parent.
+    struct Chosen {
       Tail* tail;
-      size_t pos, index;  // the branch: tail->branches[pos][index]
-      size_t pose;        // index into its sampled poses
+      size_t pos;
+      long parent;
+      size_t parent_pose;
+      std::vector<DubinsPath> legs;
+      std::vector<Pose> poses;  // branch_poses(legs)
+    };
+    std::vector<Chosen> chosen;
+    struct Origin {
       Pose at;
+      Tail* tail;
+      size_t pos;
+      long parent = -1;  // index into chosen, or -1 for a tail pose
+      size_t parent_pose = 0;
     };
     std::vector<Origin> origins;
     for (Tail* tail : {before, after}) {
       if (!tail) continue;
-      for (auto& [pos, list] : tail->branches)
-        for (size_t bi = 0; bi < list.size(); ++bi) {
-          const std::vector<Pose> poses = sample(list[bi].path, kBranchPoseStep, 0.01);
-          for (size_t k = 1; k + 1 < poses.size(); ++k) origins.push_back({tail, pos, bi, k, poses[k]});
-        }
+      for (size_t pos = 0; pos < tail->samples.size(); ++pos)
+        origins.push_back({pose_of(tail->samples[pos], tail->dir), tail, pos});
     }
-    // The rest, greedily: for the first point not yet cut, the feasible branch that cuts the
-    // most new curve per mm of travel (out and back), among single arcs tangent to a tail pose
-    // and ending on the curve. (Dubins paths arriving along the curve were tried: on the
-    // cardioid they cost more travel than the gaps they close.) Where no branch cuts more than
-    // a pitch's worth, the next target is a pitch on: a saw-tooth, its gaps reported.
-    const double fine = 0.5 * cover;
-    const size_t steps = std::max<size_t>(1, static_cast<size_t>(std::ceil(s_len / fine)));
-    std::vector<Point> pts_fine(steps + 1);
-    std::vector<bool> done(steps + 1, false);
-    for (size_t i = 0; i <= steps; ++i)
-      pts_fine[i] = curve.point_at(s_begin + s_len * static_cast<double>(i) / static_cast<double>(steps));
-    auto near_polyline = [&](Point q, const std::vector<Point>& pts) {
-      for (size_t j = 1; j < pts.size(); ++j) {
-        const Point a = pts[j - 1], d = pts[j] - a;
-        const double len2 = geometry::dot(d, d);
-        const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-        if (geometry::distance(q, a + u * d) <= cover) return true;
-      }
-      return false;
+    struct Candidate {
+      size_t origin;
+      std::vector<DubinsPath> legs;
+      double length;
     };
-    for (size_t i = 0; i <= steps; ++i)
-      for (const auto& c : chosen)
-        if (!done[i] && near_polyline(pts_fine[i], c)) done[i] = true;
-    const int sec = in_.sample_section[run.first];
-    const double stop_cost = 2.0 * cfg_.coverage_tol + 10.0;  // a stop and a reversal, in mm
+    auto path_points = [&](const std::vector<DubinsPath>& legs) {
+      std::vector<Point> pts;
+      for (const DubinsPath& leg : legs)
+        for (const Pose& p : sample(leg, 5.0, chord_tol)) pts.push_back(p.p);
+      return pts;
+    };
+    auto choose = [&](const Candidate& c) {
+      const Origin o = origins[c.origin];
+      chosen.push_back({o.tail, o.pos, o.parent, o.parent_pose, c.legs, branch_poses(c.legs)});
+      const long me = static_cast<long>(chosen.size()) - 1;
+      const std::vector<Pose>& poses = chosen.back().poses;
+      for (size_t k = 1; k + 1 < poses.size(); ++k) origins.push_back({poses[k], o.tail, o.pos, me, k});
+      for (size_t i : covered_by(path_points(c.legs))) done[i] = true;
+    };
+    // The shortest of `cands` that stays in waste, trying at most `max_tries`.
+    auto first_feasible = [&](std::vector<Candidate>& cands, size_t max_tries) -> std::optional<Candidate> {
+      std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+      size_t tries = 0;
+      for (const Candidate& c : cands) {
+        if (++tries > max_tries) break;
+        bool ok = true;
+        for (const DubinsPath& leg : c.legs) ok = ok && waste_.path_in_waste(leg);
+        if (ok) return c;
+      }
+      return std::nullopt;
+    };
+    // Dubins paths from every origin within reach; `max_turn` (rad) drops loops.
+    auto dubins_from_origins = [&](const Pose& goal, std::vector<Candidate>& out, double max_turn) {
+      for (size_t oi = 0; oi < origins.size(); ++oi) {
+        if (geometry::distance(origins[oi].at.p, goal.p) > reach) continue;
+        for (const DubinsPath& p : words_for(origins[oi].at, goal)) {
+          double turn = 0.0;
+          for (const DubinsSegment& seg : p.segments) turn += std::abs(seg.sweep);
+          if (turn <= max_turn) out.push_back({oi, {p}, p.length});
+        }
+      }
+    };
+
+    // Corners first: each reached along the bisector of its waste wedge by a Dubins path, so
+    // the tip of a cusp is cut exactly and later branches may leave from along its axis.
+    for (size_t k = run.first;; k = (k + 1) % n_) {
+      const Sample& sm = smp_[k];
+      if (sm.corner) {
+        const double bisector = sm.theta_in + 0.5 * std::remainder(sm.theta_out + kPi - sm.theta_in, 2 * kPi);
+        std::vector<Candidate> cands;
+        dubins_from_origins({sm.p, bisector}, cands, INFINITY);
+        if (auto c = first_feasible(cands, cands.size())) choose(*c);
+      }
+      if (k == run.last) break;
+    }
+
+    // Passes tangent at s in direction dir, if the curve bends towards the material there
+    // tighter than Rmin: the approach from the nearest origin and the circle past s.
+    auto pass_candidate = [&](double s, int dir) -> std::optional<Candidate> {
+      const double kq = curve.curvature_at(s, 0.5 * h_);  // material on the left: + = convex
+      if (kq * cfg_.rmin <= 1.02) return std::nullopt;
+      const Pose at{curve.point_at(s), curve.heading_at(s) + (dir < 0 ? kPi : 0.0)};
+      const double k = dir / cfg_.rmin;  // bends towards the material, as the curve does
+      // Follow the circle past the tangent point while it stays in waste, then trim it to
+      // where it last comes within the coverage tolerance of the curve.
+      const double march = 1.0, max_ext = cfg_.rmin;
+      double ext = 0.0;
+      while (ext < max_ext) {
+        const Point p0 = pose_at(arc_from(at, k, ext), ext).p;
+        const Point p1 = pose_at(arc_from(at, k, ext + march), ext + march).p;
+        if (!waste_.segment_in_waste(p0, p1)) break;
+        ext += march;
+      }
+      while (ext > 0 && waste_.clearance(pose_at(arc_from(at, k, ext), ext).p) > cover) ext -= 0.25 * march;
+      ext = std::max(ext, 0.0);
+      // A pass that needs more than half a turn to line up is a loop in waste: that
+      // stretch is a pilot hole's job, not a branch's.
+      std::vector<Candidate> cands;
+      dubins_from_origins(at, cands, kPi);
+      auto c = first_feasible(cands, 8);
+      if (!c) return std::nullopt;
+      if (ext > 0) {
+        c->legs.push_back(as_path(arc_from(at, k, ext)));
+        c->length += ext;
+      }
+      return c;
+    };
+
+    const double pass_stride = std::max(1.0, h_ / 2.0);
     for (size_t i = 0; i <= steps; ++i) {
       if (done[i]) continue;
       const Point q = pts_fine[i];
       std::vector<Candidate> cands;
-      for (Tail* tail : {before, after}) {
-        if (!tail) continue;
-        for (size_t pos = 0; pos < tail->samples.size(); ++pos) {
-          const Pose from = pose_of(tail->samples[pos], tail->dir);
-          if (geometry::distance(from.p, q) > reach) continue;
-          if (auto arc = tangent_arc(from, q, cfg_.rmin)) cands.push_back({tail, pos, as_path(*arc)});
-        }
-      }
       for (size_t oi = 0; oi < origins.size(); ++oi) {
         if (geometry::distance(origins[oi].at.p, q) > reach) continue;
-        if (auto arc = tangent_arc(origins[oi].at, q, cfg_.rmin))
-          cands.push_back({origins[oi].tail, origins[oi].pos, as_path(*arc), static_cast<long>(oi)});
+        if (auto arc = tangent_arc(origins[oi].at, q, cfg_.rmin)) cands.push_back({oi, {as_path(*arc)}, arc->length});
       }
-      std::sort(cands.begin(), cands.end(),
-                [](const Candidate& a, const Candidate& b) { return a.path.length < b.path.length; });
+      std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+      if (cands.size() > 96) cands.resize(96);
+      const double s_i = s_of(i);
+      // Passes whose tangent point is near enough that the circle may still cut point i.
+      for (double s = std::max(0.0, s_i - s_begin - 2.0 * cfg_.rmin); s <= std::min(s_len, s_i - s_begin + 2.0 * cfg_.rmin);
+           s += pass_stride) {
+        const double kq = curve.curvature_at(s_begin + s, 0.5 * h_);
+        if (kq * cfg_.rmin <= 1.02) continue;
+        const double half = std::sqrt(2.0 * cover / (kq - 1.0 / cfg_.rmin));
+        if (std::abs(s_begin + s - s_i) > 1.5 * half) continue;
+        for (int dir : {1, -1})
+          if (auto c = pass_candidate(s_begin + s, dir)) cands.push_back(std::move(*c));
+      }
       double best_score = -1;
       size_t best_gain = 0;
       std::optional<Candidate> best;
-      std::vector<Point> best_pts;
-      size_t feasible = 0, tries = 0;
+      size_t feasible = 0;
       for (const Candidate& c : cands) {
-        if (feasible >= 24 || ++tries > 96) break;
-        const auto poses = sample(c.path, 5.0, 0.25 * cfg_.waste_tol);
-        std::vector<Point> pts;
-        for (const Pose& p : poses) pts.push_back(p.p);
-        if (!waste_.polyline_in_waste(pts)) continue;
+        if (feasible >= 24 && c.legs.size() == 1) continue;
+        const std::vector<Point> pts = path_points(c.legs);
+        if (c.legs.size() == 1 && !waste_.polyline_in_waste(pts)) continue;
         ++feasible;
+        const std::vector<size_t> cov = covered_by(pts);
+        if (std::find(cov.begin(), cov.end(), i) == cov.end()) continue;
         size_t gain = 0;
-        for (size_t j = i; j <= steps; ++j)
-          if (!done[j] && near_polyline(pts_fine[j], pts)) ++gain;
-        const double score = static_cast<double>(gain) / (2.0 * c.path.length + stop_cost);
-        if (gain > 0 && score > best_score) {
+        for (size_t j : cov) gain += done[j] ? 0 : 1;
+        const double score = static_cast<double>(gain) / (2.0 * c.length + stop_cost);
+        if (score > best_score) {
           best_score = score;
           best_gain = gain;
           best = c;
-          best_pts = std::move(pts);
         }
       }
       if (!best) continue;
-      if (best->origin >= 0) {
-        const Origin& o = origins[static_cast<size_t>(best->origin)];
-        o.tail->branches[o.pos][o.index].subs.push_back({o.pose, Branch{best->path, sec, {}}});
-      } else {
-        best->tail->branches[best->pos].push_back({best->path, sec, {}});
-      }
-      for (size_t j = i; j <= steps; ++j)
-        if (!done[j] && near_polyline(pts_fine[j], best_pts)) done[j] = true;
-      chosen.push_back(std::move(best_pts));
+      choose(*best);
       // A branch that cuts less than a pitch: skip on a pitch (saw-tooth).
       if (static_cast<double>(best_gain) * fine < branch_pitch_) {
         const size_t skip = static_cast<size_t>(branch_pitch_ / fine);
         for (size_t j = i; j <= std::min(steps, i + skip); ++j) done[j] = true;
       }
     }
+
+    // Hand the forest to the tails.
+    std::function<Branch(size_t)> build = [&](size_t ci) {
+      Branch b{chosen[ci].legs, sec, {}};
+      for (size_t cj = ci + 1; cj < chosen.size(); ++cj)
+        if (chosen[cj].parent == static_cast<long>(ci)) b.subs.push_back({chosen[cj].parent_pose, build(cj)});
+      return b;
+    };
+    for (size_t ci = 0; ci < chosen.size(); ++ci)
+      if (chosen[ci].parent < 0) chosen[ci].tail->branches[chosen[ci].pos].push_back(build(ci));
   }
 
   std::vector<DubinsPath> words_for(const Pose& from, const Pose& to) const {

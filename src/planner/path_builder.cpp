@@ -6,7 +6,13 @@
 
 namespace kerf::planner {
 
+void PathBuilder::end_cut() {
+  while (steps_.size() > 1 && steps_.back().dir < 0 && steps_.back().cut == cut_) steps_.pop_back();
+  stack_.clear();
+}
+
 void PathBuilder::begin_cut(const geometry::Pose& pose) {
+  end_cut();
   ++cut_;
   Step s;
   s.pt.pose = pose;

@@ -20,8 +20,12 @@ class PathBuilder {
   };
 
   bool empty() const { return steps_.empty(); }
-  // Starts a new cut at `pose` (the first call, a pilot hole, or a plunge).
+  // Starts a new cut at `pose` (the first call, a pilot hole, or a plunge); ends the one
+  // before it first.
   void begin_cut(const geometry::Pose& pose);
+  // Ends the current cut: the blade is lifted out where it stops, so backing out of the
+  // last dead end is dropped. Nothing may be appended to the cut afterwards.
+  void end_cut();
   void step(const geometry::Pose& pose, double kappa, MoveKind kind, int section, int dir = 1,
             int exact = -1);
   // Forward along a Dubins path.

@@ -307,6 +307,7 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
     }
   }
 
+  path.end_cut();
   plan.path = path.runs();
   report_uncovered(plan, loops, waste);
   plan.status = plan.unreachable.empty() ? PlanStatus::Complete : PlanStatus::Incomplete;

@@ -3,6 +3,8 @@
 // KERF_UPDATE_GOLDEN=1 rewrites the golden file from the current planner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,3 +94,36 @@ TEST(Samples, PlansPassCheckAndMatchGoldenSummaries) {
     std::ofstream(kGolden) << now.dump(2) << "\n";
   }
 }
+
+// The paper's cardioid (DESIGN.md 9: a = 300 mm, Rmin 127 mm), drawn as SVG and as DXF:
+// the targets. The authors' plan travels 8.62 m and stops about 7 mm short of the
+// cusp; ours must be complete, reach the cusp tip and travel at most 6.9 m.
+class PaperCardioid : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaperCardioid, CompleteReachesTheCuspAndBeatsTheTravelTarget) {
+  constexpr double kTravelTargetMm = 6900.0;
+  const geometry::Point tip{300.0, 0.0};  // t = 0 of x = a(2cos t - cos 2t), y = a(2sin t - sin 2t)
+  const formats::Drawing d = formats::read_drawing(GetParam(), {});
+  const planner::PlannerConfig cfg{};
+  const planner::Plan plan = planner::SectionPlanner(cfg).solve(d.outline);
+  EXPECT_EQ(plan.status, planner::PlanStatus::Complete);
+  EXPECT_TRUE(plan.unreachable.empty());
+  EXPECT_LE(plan.total_length(), kTravelTargetMm);
+  double nearest = INFINITY;
+  for (const auto& run : plan.path)
+    for (size_t i = 1; i < run.points.size(); ++i) {
+      const geometry::Point a = run.points[i - 1].pose.p, b = run.points[i].pose.p, ab = b - a;
+      const double len2 = geometry::dot(ab, ab);
+      const double u = len2 > 0 ? std::clamp(geometry::dot(tip - a, ab) / len2, 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, geometry::distance(tip, a + u * ab));
+    }
+  EXPECT_LE(nearest, cfg.coverage_tol);
+  formats::TrajectoryMeta meta;
+  meta.source = GetParam();
+  meta.kerf_version = "test";
+  const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), d.outline, {}, {});
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, PaperCardioid, ::testing::Values("samples/cardioid.svg", "samples/cardioid.dxf"),
+                         [](const auto& param_info) { return fs::path(param_info.param).extension().string().substr(1); });
