@@ -420,7 +420,7 @@ class Writer {
 
   bool pilot_at(Point p, Point& hole) const {
     for (const planner::PilotHole& h : plan_.pilot_holes)
-      if (geometry::distance(h.at, p) <= 1e-3) {
+      if (h.used && geometry::distance(h.blade, p) <= 1e-3) {
         hole = h.at;
         return true;
       }
@@ -441,17 +441,26 @@ class Writer {
     const double turned = deg(v.pose.theta) - 360.0 * std::floor(deg(v.pose.theta) / 360.0);
     out_ << "(CUT " << cut << " starts at " << at << ", heading " << num(turned, 1) << " deg = C" << heading
          << (pilot ? ", from a pilot hole" : "") << ")\n";
+    // The hole's centre; the blade goes in there or, for a hole touching the curve, at its rim.
+    std::string centre = "X";
+    centre += num(hole.x);
+    centre += " Y";
+    centre += num(hole.y);
+    const bool at_rim = pilot && geometry::distance(hole, v.pose.p) > 1e-3;
     if (pilot && opt_.drills) {
-      out_ << "G0 " << at << " (travel over the material, blade lifted)\n";
-      out_ << "(PILOT HOLE at " << at << ": drilled by the machine)\n";
-      out_ << "G81 " << at << " Z" << num(-opt_.drill_depth) << " R" << num(opt_.drill_retract) << " F"
+      // G81 goes to the hole by itself; a G0 there only when the blade goes in at the centre.
+      if (!at_rim) out_ << "G0 " << centre << " (travel over the material, blade lifted)\n";
+      out_ << "(PILOT HOLE at " << centre << ": drilled by the machine)\n";
+      out_ << "G81 " << centre << " Z" << num(-opt_.drill_depth) << " R" << num(opt_.drill_retract) << " F"
            << num(opt_.drill_feed, 1) << "\n";
       out_ << "G80\n";
+      if (at_rim) out_ << "G0 " << at << " (to the rim where the hole touches the curve)\n";
       out_ << "G0 Z0.0000\n";
       out_ << "G0 C" << heading << " (blade in the hole)\n";
     } else if (pilot) {
-      out_ << "(PILOT HOLE at " << at << ": drill it, put the blade in it with heading " << num(turned, 1)
-           << " deg, then resume)\n";
+      out_ << "(PILOT HOLE at " << centre << ": drill it, put the blade in it"
+           << (at_rim ? " at " + at + " where it touches the curve" : std::string()) << " with heading "
+           << num(turned, 1) << " deg, then resume)\n";
       out_ << "M0\n";
       out_ << "G0 " << at << " C" << heading << "\n";
     } else if (after_another && !opt_.can_lift) {

@@ -22,6 +22,7 @@ std::string plan_json(const planner::Plan& plan, const PlanSource& src) {
                      {"tool", src.tool},
                      {"chord_tol", src.chord_tol},
                      {"pilot_holes", cfg.pilot_holes == planner::PilotHoles::Auto ? "auto" : "report"},
+                     {"pilot_hole_radius", cfg.pilot_hole_radius},
                      {"coverage_tol", cfg.coverage_tol},
                      {"tooth_pitch", cfg.tooth_pitch}};
   json loops = json::array();
@@ -70,7 +71,7 @@ std::string plan_json(const planner::Plan& plan, const PlanSource& src) {
   }
   j["unreachable"] = unreachable;
   json pilots = json::array();
-  for (const auto& p : plan.pilot_holes) pilots.push_back({{"loop", p.loop}, {"at", {p.at.x, p.at.y}}, {"used", p.used}});
+  for (const auto& p : plan.pilot_holes) pilots.push_back({{"loop", p.loop}, {"at", {p.at.x, p.at.y}}, {"used", p.used}, {"blade", {p.blade.x, p.blade.y}}});
   j["pilot_holes"] = pilots;
   j["lengths"] = {{"cutting", plan.cutting_length()},
                   {"reversing", plan.reversing_length()},

@@ -139,9 +139,14 @@ Outcome plan_one(const std::string& input, const PlanArgs& args, const formats::
     }
     if (plan.unreachable.size() > kShown)
       m << "\n  ... and " << plan.unreachable.size() - kShown << " more in " << stem << ".plan.json";
+    const auto drilled = std::count_if(plan.pilot_holes.begin(), plan.pilot_holes.end(),
+                                       [](const planner::PilotHole& h) { return h.used; });
+    if (drilled > 0)
+      m << "\n  " << drilled << " pilot hole" << (drilled == 1 ? "" : "s") << " drilled (radius "
+        << fmt("%.1f", plan.config.pilot_hole_radius) << " mm), listed in " << stem << ".plan.json";
     if (args.pilot_holes == "auto" && !plan.unreachable.empty())
-      m << "\n  warning: --pilot-holes auto plans holes from pilot holes; proposed pilot holes "
-           "for other unreachable stretches are listed but not yet planned from";
+      m << "\n  warning: no pilot hole cuts what is left: it bends round the waste tighter than Rmin "
+           "(a smaller Rmin or a drill can)";
     for (const auto& w : drawing.warnings) m << "\n  warning: " << w;
     for (const auto& w : plan.warnings) m << "\n  warning: " << w;
     return {plan.status == planner::PlanStatus::Complete ? 0 : 3, m.str()};

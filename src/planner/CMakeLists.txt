@@ -8,7 +8,10 @@ kerf_library(kerf_planner
     sections.cpp
     connect.cpp
     path_builder.cpp
+    coverage.cpp
     loop_planner.cpp
+    pass.cpp
+    pilot_cover.cpp
     section_planner.cpp
   PUBLIC_DEPS kerf_geometry
   PRIVATE_DEPS kerf_geometry_cgal)

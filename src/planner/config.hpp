@@ -12,6 +12,8 @@ struct PlannerConfig {
   double rmin = 127.0;        // blade's minimum turning radius (mm)
   double kerf = 0.0;          // kerf width (mm); the path runs kerf/2 into waste
   PilotHoles pilot_holes = PilotHoles::Report;
+  // Radius of a drilled pilot hole (mm): its centre keeps this far from the part.
+  double pilot_hole_radius = 5.0;
   bool blade_can_lift = false;  // travel between loops may cross material when lifted
   // Arc-length step of the resampled target curve (mm); 0 = automatic (Rmin/50, at most
   // perimeter/64, at least 0.2 mm): fine enough that chords stay on the curve.

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <optional>
 
+#include "planner/pass.hpp"
+
 namespace kerf::planner {
 namespace {
 
@@ -48,36 +50,6 @@ std::optional<DubinsSegment> tangent_arc(const Pose& from, Point to, double rmin
   const double side = k > 0 ? 1.0 : -1.0;
   seg.centre = from.p + (side * seg.radius) * Point{-t.y, t.x};
   seg.end = {to, from.theta + seg.sweep};
-  return seg;
-}
-
-DubinsPath as_path(const DubinsSegment& seg) {
-  DubinsPath p;
-  p.start = seg.start;
-  p.end = seg.end;
-  p.rho = seg.radius;
-  p.lengths = {seg.length, 0.0, 0.0};
-  p.length = seg.length;
-  p.segments[0] = seg;
-  p.segments[1].start = p.segments[1].end = seg.end;
-  p.segments[2] = p.segments[1];
-  return p;
-}
-
-// An arc of signed curvature `kappa` (0: a line) from `from`, `length` long.
-DubinsSegment arc_from(const Pose& from, double kappa, double length) {
-  DubinsSegment seg;
-  seg.start = from;
-  seg.length = length;
-  if (kappa == 0.0) {
-    seg.kind = SegmentKind::Straight;
-  } else {
-    seg.kind = kappa > 0 ? SegmentKind::Left : SegmentKind::Right;
-    seg.radius = 1.0 / std::abs(kappa);
-    seg.sweep = kappa * length;
-    seg.centre = from.p + (1.0 / kappa) * Point{-std::sin(from.theta), std::cos(from.theta)};
-  }
-  seg.end = pose_at(seg, length);
   return seg;
 }
 
@@ -482,28 +454,16 @@ class Solver {
       const double kq = curve.curvature_at(s, 0.5 * h_);  // material on the left: + = convex
       if (kq * cfg_.rmin <= 1.02) return std::nullopt;
       const Pose at{curve.point_at(s), curve.heading_at(s) + (dir < 0 ? kPi : 0.0)};
-      const double k = dir / cfg_.rmin;  // bends towards the material, as the curve does
-      // Follow the circle past the tangent point while it stays in waste, then trim it to
-      // where it last comes within the coverage tolerance of the curve.
-      const double march = 1.0, max_ext = cfg_.rmin;
-      double ext = 0.0;
-      while (ext < max_ext) {
-        const Point p0 = pose_at(arc_from(at, k, ext), ext).p;
-        const Point p1 = pose_at(arc_from(at, k, ext + march), ext + march).p;
-        if (!waste_.segment_in_waste(p0, p1)) break;
-        ext += march;
-      }
-      while (ext > 0 && waste_.clearance(pose_at(arc_from(at, k, ext), ext).p) > cover) ext -= 0.25 * march;
-      ext = std::max(ext, 0.0);
+      const DubinsSegment beyond = pass_beyond(at, dir, waste_, cfg_.rmin, cover);
       // A pass that needs more than half a turn to line up is a loop in waste: that
       // stretch is a pilot hole's job, not a branch's.
       std::vector<Candidate> cands;
       dubins_from_origins(at, cands, kPi);
       auto c = first_feasible(cands, 8);
       if (!c) return std::nullopt;
-      if (ext > 0) {
-        c->legs.push_back(as_path(arc_from(at, k, ext)));
-        c->length += ext;
+      if (beyond.length > 0) {
+        c->legs.push_back(as_path(beyond));
+        c->length += beyond.length;
       }
       return c;
     };

@@ -65,8 +65,9 @@ struct Unreachable {
 
 struct PilotHole {
   int loop = 0;
-  geometry::Point at;
+  geometry::Point at;     // centre of the drilled hole
   bool used = false;
+  geometry::Point blade;  // where the blade goes in: the centre, or the rim where it touches the curve
 };
 
 enum class PlanStatus { Complete, Incomplete };

@@ -5,10 +5,11 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "geometry/cgal/segment_tree.hpp"
 #include "geometry/offset.hpp"
 #include "geometry/ring.hpp"
+#include "planner/coverage.hpp"
 #include "planner/loop_planner.hpp"
+#include "planner/pilot_cover.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -25,20 +26,13 @@ struct LoopState {
 
 // Coverage: which stretches of each loop the path passes within tolerance of.
 void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const WasteMap& waste) {
-  std::vector<geometry::cgal::Segment> segs;
-  for (const PathRun& r : plan.path)
-    for (size_t i = 1; i < r.points.size(); ++i) segs.push_back({r.points[i - 1].pose.p, r.points[i].pose.p});
-  const geometry::cgal::SegmentTree tree(std::move(segs));
   const PlannerConfig& cfg = plan.config;
-  // Slightly stricter than the promise, so an independent checker agrees.
-  const double tol = 0.9 * cfg.coverage_tol;
   for (size_t li = 0; li < loops.size(); ++li) {
     const Curve& c = loops[li].curve;
-    const double step = std::min(0.5 * cfg.coverage_tol, 0.25);
-    const size_t m = std::max<size_t>(16, static_cast<size_t>(std::ceil(c.length() / step)));
-    const double ds = c.length() / static_cast<double>(m);
-    std::vector<bool> cov(m);
-    for (size_t k = 0; k < m; ++k) cov[k] = !tree.empty() && tree.nearest(c.point_at(ds * static_cast<double>(k))).distance <= tol;
+    const CoverageMask mask = coverage_mask(plan.path, c, cfg);
+    const std::vector<bool>& cov = mask.covered;
+    const size_t m = cov.size();
+    const double ds = mask.step;
     size_t start = m;
     for (size_t k = 0; k < m; ++k)
       if (cov[k]) { start = k; break; }
@@ -276,7 +270,7 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
           if (!best_c) return false;
           path.begin_cut({pilot, best_h});
           for (const DubinsPath& leg : best_c->legs) path.dubins(leg, MoveKind::Link, -1);
-          plan.pilot_holes.push_back({static_cast<int>(li), pilot, true});
+          plan.pilot_holes.push_back({static_cast<int>(li), pilot, true, pilot});
           Link l;
           l.id = static_cast<int>(plan.links.size());
           l.kind = "pilot";
@@ -303,12 +297,26 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
       blade_outside = !hole && outcome == LoopOutcome::Planned;
       if (outcome == LoopOutcome::NoEntry)
         plan.warnings.push_back("loop " + std::to_string(li) + (hole ? " (hole)" : "") +
-                                ": no room for a 2*Rmin disc; not cut");
+                                (config_.pilot_holes == PilotHoles::Auto ? ": no room for a 2*Rmin disc; left to pilot holes"
+                                                                         : ": no room for a 2*Rmin disc; not cut"));
     }
   }
 
+  if (config_.pilot_holes == PilotHoles::Auto) {
+    std::vector<PilotLoop> pilot_loops;
+    for (size_t li = 0; li < loops.size(); ++li)
+      pilot_loops.push_back({static_cast<int>(li), &loops[li].curve, &loops[li].sections, &loops[li].input.sample_section});
+    for (const PilotHole& h : cut_from_pilot_holes(config_, waste, pilot_loops, path)) plan.pilot_holes.push_back(h);
+  }
   path.end_cut();
   plan.path = path.runs();
+  // Sections first cut from a pilot hole take their place in the order now.
+  for (const PathRun& r : plan.path)
+    if (r.section >= 0 && plan.sections[static_cast<size_t>(r.section)].order < 0) {
+      Section& s = plan.sections[static_cast<size_t>(r.section)];
+      s.order = next_order++;
+      s.direction = s.type == SectionType::S ? 0 : r.direction;
+    }
   report_uncovered(plan, loops, waste);
   plan.status = plan.unreachable.empty() ? PlanStatus::Complete : PlanStatus::Incomplete;
   return plan;

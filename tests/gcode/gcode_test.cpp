@@ -270,7 +270,7 @@ planner::Plan two_cuts_with_pilot() {
   planner::Plan p = dubins_and_back();
   const auto d = planner::shortest_dubins({{500, 500}, 0}, {{700, 500}, 0}, 127.0);
   p.path.push_back(from_dubins(d, MoveKind::Link, -1, 1));
-  p.pilot_holes.push_back({0, {500, 500}, true});
+  p.pilot_holes.push_back({0, {500, 500}, true, {500, 500}});
   return p;
 }
 
@@ -290,6 +290,24 @@ TEST(Gcode, PilotHolesStopTheProgramOrDrill) {
   const test::GProgram drilled = test::read_gcode(exporters::gcode_program(p, traj, o));
   EXPECT_EQ(drilled.program_stops.size(), 0u);
   EXPECT_EQ(drilled.drill_cycles, 1u);
+}
+
+TEST(Gcode, PilotHoleTouchingTheCurveIsDrilledAtItsCentre) {
+  planner::Plan p = two_cuts_with_pilot();
+  p.pilot_holes.back().at = {500, 495};  // a hole of radius 5 whose rim the blade starts from
+  const auto traj = timed(p);
+  EXPECT_NE(exporters::gcode_program(p, traj).find("(PILOT HOLE at X500.0000 Y495.0000: drill it, put the blade in it at "
+                                                   "X500.0000 Y500.0000"),
+            std::string::npos);
+  exporters::GcodeOptions o;
+  o.drills = true;
+  const std::string g = exporters::gcode_program(p, traj, o);
+  const size_t drill = g.find("G81 X500.0000 Y495.0000"), rim = g.find("G0 X500.0000 Y500.0000");
+  ASSERT_NE(drill, std::string::npos) << g;
+  ASSERT_NE(rim, std::string::npos) << g;
+  EXPECT_LT(drill, rim);
+  const Followed f = follow(test::read_gcode(g), traj, test::kGcodeArcMm);
+  EXPECT_TRUE(f.errors.empty()) << f.errors.front();
 }
 
 TEST(Gcode, RejectsAForeignTrajectory) {
@@ -454,6 +472,10 @@ TEST(Rs274, AcceptsPilotHolesStoppedOrDrilled) {
   exporters::GcodeOptions o;
   o.drills = true;
   expect_rs274_agrees(exporters::gcode_program(p, timed(p), o), "pilot_drilled");
+  planner::Plan rim = p;
+  rim.pilot_holes.back().at = {500, 495};
+  expect_rs274_agrees(exporters::gcode_program(rim, timed(rim)), "pilot_rim_m0");
+  expect_rs274_agrees(exporters::gcode_program(rim, timed(rim), o), "pilot_rim_drilled");
 }
 
 // The plate's holes with a 10 mm blade: each hole is cut from a pilot hole, so the program

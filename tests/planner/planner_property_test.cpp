@@ -23,9 +23,17 @@ std::string summary(const check::CheckReport& r) {
   return s.str();
 }
 
-check::CheckReport plan_and_check(const geometry::Outline& outline, double rmin, planner::Plan* out = nullptr) {
+double unreachable_mm(const planner::Plan& plan) {
+  double mm = 0.0;
+  for (const auto& u : plan.unreachable) mm += u.length;
+  return mm;
+}
+
+check::CheckReport plan_and_check(const geometry::Outline& outline, double rmin, planner::Plan* out = nullptr,
+                                  planner::PilotHoles pilot_holes = planner::PilotHoles::Report) {
   planner::PlannerConfig cfg;
   cfg.rmin = rmin;
+  cfg.pilot_holes = pilot_holes;
   const planner::Plan plan = planner::SectionPlanner(cfg).solve(outline);
   formats::TrajectoryMeta meta;
   meta.source = "random";
@@ -50,6 +58,15 @@ TEST_P(RandomShapes, PlanPassesIndependentCheck) {
   EXPECT_TRUE(r.ok()) << shape.name << " rmin=" << rmin << "\n" << summary(r);
   // Unreachable stretches are exactly what the plan says: coverage of the rest is full.
   EXPECT_EQ(plan.unreachable.empty(), plan.status == planner::PlanStatus::Complete);
+  // With --pilot-holes auto (every other incomplete drawing, to keep the test short): still
+  // valid, and never less cut, since pilot-hole cuts only add to the same plan.
+  if (plan.status == planner::PlanStatus::Incomplete && seed % 2 == 0) {
+    planner::Plan with_holes;
+    const check::CheckReport ra = plan_and_check(outline, rmin, &with_holes, planner::PilotHoles::Auto);
+    EXPECT_TRUE(ra.ok()) << shape.name << " rmin=" << rmin << " --pilot-holes auto\n" << summary(ra);
+    EXPECT_LE(unreachable_mm(with_holes), unreachable_mm(plan) + 1e-9) << shape.name << " rmin=" << rmin;
+    for (const auto& h : with_holes.pilot_holes) EXPECT_TRUE(h.used);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Planner, RandomShapes, ::testing::Range(0u, 210u));

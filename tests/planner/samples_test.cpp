@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check/check.hpp"
+#include "geometry/cgal/segment_tree.hpp"
 #include "formats/readers.hpp"
 #include "planner/section_planner.hpp"
 #include "tests/support/tolerances.hpp"
@@ -127,3 +128,31 @@ TEST_P(PaperCardioid, CompleteReachesTheCuspAndBeatsTheTravelTarget) {
 
 INSTANTIATE_TEST_SUITE_P(Samples, PaperCardioid, ::testing::Values("samples/cardioid.svg", "samples/cardioid.dxf"),
                          [](const auto& param_info) { return fs::path(param_info.param).extension().string().substr(1); });
+
+// The paper's square joined to a smaller inner square by a channel: the inner square's waste
+// has no room for a 2*Rmin disc, so only pilot holes reach it. With --pilot-holes auto the
+// plan is complete; every hole clears the part and the blade goes in within the hole.
+TEST(Samples, SquareInSquareCompleteFromPilotHoles) {
+  const formats::Drawing d = formats::read_drawing("samples/square_in_square.svg", {});
+  planner::PlannerConfig cfg;
+  ASSERT_EQ(planner::SectionPlanner(cfg).solve(d.outline).status, planner::PlanStatus::Incomplete);
+  cfg.pilot_holes = planner::PilotHoles::Auto;
+  const planner::Plan plan = planner::SectionPlanner(cfg).solve(d.outline);
+  EXPECT_EQ(plan.status, planner::PlanStatus::Complete);
+  ASSERT_FALSE(plan.pilot_holes.empty());
+  std::vector<geometry::cgal::Segment> edges;
+  for (const auto& loop : d.outline.loops)
+    for (size_t i = 0; i < loop.points.size(); ++i)
+      edges.push_back({loop.points[i], loop.points[(i + 1) % loop.points.size()]});
+  const geometry::cgal::SegmentTree part_edges(std::move(edges));
+  for (const auto& h : plan.pilot_holes) {
+    EXPECT_TRUE(h.used);
+    EXPECT_GE(part_edges.nearest(h.at).distance, cfg.pilot_hole_radius - test::kPilotHoleClearanceMm);
+    EXPECT_LE(geometry::distance(h.at, h.blade), cfg.pilot_hole_radius + test::kPilotHoleClearanceMm);
+  }
+  formats::TrajectoryMeta meta;
+  meta.source = "samples/square_in_square.svg";
+  meta.kerf_version = "test";
+  const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), d.outline, {}, {});
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
+}

@@ -266,9 +266,8 @@ TEST_F(ReportRender, SeveralPartsGetAPageEach) {
 }
 
 TEST_F(ReportRender, SmallBusyPlacesGetADetail) {
-  // The cardioid's cusp (saw-tooth branches, unreachable tip) is a few mm on the overview.
+  // The cardioid's cusp (branches and passes a few mm apart) is a few mm on the overview.
   const RealPlan real = plan_sample("cardioid.svg");
-  if (real.input.unreachable.empty()) GTEST_SKIP() << "the planner now reaches the whole cusp";
   const std::string pdf = pdf_of(real.input, "detail");
   const std::string all = pdf_text(pdf);
   EXPECT_NE(all.find("detail A"), std::string::npos);

@@ -60,4 +60,7 @@ namespace kerf::test {
 // Golden plan lengths: the planner is deterministic; 1 % leaves room for floating-point
 // differences between compilers without hiding a changed plan.
 inline constexpr double kGoldenLengthRelative = 0.01;
+// A pilot hole's centre keeps its radius from the part, less the 0.02 mm a path may graze it
+// (the planner's waste tolerance).
+inline constexpr double kPilotHoleClearanceMm = 0.02;
 }  // namespace kerf::test

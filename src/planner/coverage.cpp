@@ -1,0 +1,63 @@
+#include "planner/coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/cgal/segment_tree.hpp"
+
+namespace kerf::planner {
+namespace {
+
+double covered_within(const PlannerConfig& cfg) { return 0.9 * cfg.coverage_tol; }
+
+CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
+  const double step = std::min(0.5 * cfg.coverage_tol, 0.25);
+  const size_t m = std::max<size_t>(16, static_cast<size_t>(std::ceil(curve.length() / step)));
+  CoverageMask mask;
+  mask.step = curve.length() / static_cast<double>(m);
+  mask.covered.assign(m, false);
+  mask.at.resize(m);
+  for (size_t k = 0; k < m; ++k) mask.at[k] = curve.point_at(mask.s_of(k));
+  return mask;
+}
+
+}  // namespace
+
+CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg) {
+  CoverageMask mask = empty_mask(curve, cfg);
+  std::vector<geometry::cgal::Segment> segs;
+  for (const PathRun& r : path)
+    for (size_t i = 1; i < r.points.size(); ++i) segs.push_back({r.points[i - 1].pose.p, r.points[i].pose.p});
+  if (segs.empty()) return mask;
+  const geometry::cgal::SegmentTree tree(std::move(segs));
+  const double tol = covered_within(cfg);
+  for (size_t k = 0; k < mask.covered.size(); ++k)
+    mask.covered[k] = tree.nearest(mask.at[k]).distance <= tol;
+  return mask;
+}
+
+size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg) {
+  size_t marked = 0;
+  if (pts.empty()) return marked;
+  const double tol = covered_within(cfg);
+  geometry::BBox box;
+  for (geometry::Point p : pts) box.add(p);
+  for (size_t k = 0; k < mask.covered.size(); ++k) {
+    if (mask.covered[k]) continue;
+    const geometry::Point q = mask.at[k];
+    if (q.x < box.xmin - tol || q.x > box.xmax + tol || q.y < box.ymin - tol || q.y > box.ymax + tol) continue;
+    for (size_t j = 0; j < pts.size(); ++j) {
+      const geometry::Point a = pts[j], d = (j + 1 < pts.size() ? pts[j + 1] : a) - a;
+      const double len2 = geometry::dot(d, d);
+      const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
+      if (geometry::distance(q, a + u * d) <= tol) {
+        mask.covered[k] = true;
+        ++marked;
+        break;
+      }
+    }
+  }
+  return marked;
+}
+
+}  // namespace kerf::planner
