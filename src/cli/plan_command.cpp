@@ -34,6 +34,7 @@ struct PlanArgs {
   std::string robot_file;
   std::optional<double> rmin, blade_depth, blade_angle, feed, kerf;
   std::string pilot_holes = "report";
+  double pilot_hole_radius = 5.0;
   std::optional<double> tooth_pitch;
   double dt = 0.05;
   std::string formats = "traj,gcode,json,svg,pdf";
@@ -65,6 +66,7 @@ Outcome plan_one(const std::string& input, const PlanArgs& args, const formats::
     cfg.kerf = tool.kerf;
     cfg.blade_can_lift = tool.can_lift;
     cfg.pilot_holes = args.pilot_holes == "auto" ? planner::PilotHoles::Auto : planner::PilotHoles::Report;
+    cfg.pilot_hole_radius = args.pilot_hole_radius;
     if (args.tooth_pitch) cfg.tooth_pitch = *args.tooth_pitch;
     const planner::Plan plan = planner::SectionPlanner(cfg).solve(drawing.outline);
 
@@ -193,8 +195,12 @@ void add_plan_command(CLI::App& app, int& status) {
   cmd->add_option("--feed", args->feed, "Feed while cutting, mm/s")->check(CLI::PositiveNumber);
   cmd->add_option("--kerf", args->kerf, "Kerf width, mm: the path runs kerf/2 into waste")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--pilot-holes", args->pilot_holes, "report: propose pilot holes; auto: use them")
+  cmd->add_option("--pilot-holes", args->pilot_holes,
+                  "report: propose pilot holes; auto: drill them and cut what the plan leaves from there")
       ->check(CLI::IsMember({"report", "auto"}))->capture_default_str();
+  cmd->add_option("--pilot-hole-radius", args->pilot_hole_radius,
+                  "Radius of a drilled pilot hole, mm: its centre keeps this far from the part")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--formats", args->formats,
                  "Outputs, comma-separated: traj (S.traj.csv), gcode (S.gcode), json (S.plan.json), svg, pdf, png (report)")
       ->capture_default_str();

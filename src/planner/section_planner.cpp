@@ -47,17 +47,24 @@ void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const Was
       u.points.push_back(c.point_at(u.s0 + u.length));
       // Why: the type of the samples in the stretch.
       int kinds[4] = {0, 0, 0, 0};
+      double tightest_round_waste = 0.0;  // curvature bending round the waste (material on the left)
       const Sample* nearest = nullptr;
       double nearest_d = INFINITY;
       const double mid_s = c.wrap(u.s0 + 0.5 * u.length);
       for (const Sample& s : loops[li].sections.samples) {
         const double rel = std::fmod(s.s - u.s0 + c.length(), c.length());
-        if (rel <= u.length) ++kinds[static_cast<int>(s.type)];
+        if (rel <= u.length) {
+          ++kinds[static_cast<int>(s.type)];
+          tightest_round_waste = std::max(tightest_round_waste, -s.kappa);
+        }
         const double d = std::min(std::abs(s.s - mid_s), c.length() - std::abs(s.s - mid_s));
         if (d < nearest_d) { nearest_d = d; nearest = &s; }
       }
       // A stretch shorter than a sample step holds no sample: the nearest one speaks for it.
-      if (kinds[0] + kinds[1] + kinds[2] + kinds[3] == 0 && nearest) ++kinds[static_cast<int>(nearest->type)];
+      if (kinds[0] + kinds[1] + kinds[2] + kinds[3] == 0 && nearest) {
+        ++kinds[static_cast<int>(nearest->type)];
+        tightest_round_waste = std::max(tightest_round_waste, -nearest->kappa);
+      }
       const bool any_closure = std::any_of(loops[li].sections.samples.begin(), loops[li].sections.samples.end(),
                                            [](const Sample& s) { return s.on_closure; });
       if (!any_closure)
@@ -68,6 +75,13 @@ void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const Was
         u.reason = "inside the closure (I) with no way in from the waste the cut starts from";
       else
         u.reason = "no loop in waste could reach it (C)";
+      // A curve that bends round the waste tighter than Rmin is out of any blade path's reach
+      // but a point: say what would cut it.
+      if (tightest_round_waste * cfg.rmin > 1.0) {
+        const double r = 1.0 / tightest_round_waste;
+        u.reason += "; it curves round the waste at radius " + std::to_string(static_cast<int>(std::round(r))) +
+                    " mm: a blade with Rmin up to that, or a drill of that radius, cuts it";
+      }
       // Remedy: the nearest point in waste with room for a 2*Rmin disc; else the roomiest.
       const Point mid = c.point_at(u.s0 + 0.5 * u.length);
       const double th = c.heading_at(u.s0 + 0.5 * u.length);

@@ -124,3 +124,20 @@ TEST(Cli, PlannedTrajectoryPassesCheck) {
   const auto r = run_kerf("check " + (out / "cardioid.traj.csv").string() + " --against samples/cardioid.svg");
   EXPECT_EQ(r.status, 0) << r.out;
 }
+
+TEST(Cli, PilotHolesAutoCompletesThePlanAndTheCheckAgrees) {
+  const fs::path out = fresh_dir("pilot_auto");
+  const std::string in = "samples/square_in_square.svg";
+  EXPECT_EQ(run_kerf("plan " + in + " -o " + out.string() + " --formats json -q").status, 3);
+  const auto r = run_kerf("plan " + in + " -o " + out.string() + " --formats traj,json --pilot-holes auto");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("pilot holes drilled (radius 5.0 mm)"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(out / "square_in_square.plan.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_EQ(j["parameters"]["pilot_holes"], "auto");
+  ASSERT_FALSE(j["pilot_holes"].empty());
+  for (const auto& h : j["pilot_holes"]) EXPECT_TRUE(h["used"].get<bool>());
+  const auto c = run_kerf("check " + (out / "square_in_square.traj.csv").string() + " --against " + in);
+  EXPECT_EQ(c.status, 0) << c.out;
+  EXPECT_EQ(run_kerf("plan " + in + " -o " + out.string() + " --pilot-hole-radius -1").status, 2);
+}
