@@ -17,7 +17,9 @@ CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
   mask.step = curve.length() / static_cast<double>(m);
   mask.covered.assign(m, false);
   mask.at.resize(m);
-  for (size_t k = 0; k < m; ++k) mask.at[k] = curve.point_at(mask.s_of(k));
+  // The drawing itself, not the rounded model the planner steers by: a fillet at a reflex
+  // vertex lies up to 0.125 mm into waste, and the promise is about the drawn curve.
+  for (size_t k = 0; k < m; ++k) mask.at[k] = curve.drawn_point_at(mask.s_of(k));
   return mask;
 }
 

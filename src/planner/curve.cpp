@@ -91,6 +91,14 @@ geometry::Point Curve::point_at(double s) const {
   return ring_[i] + t * (ring_[j] - ring_[i]);
 }
 
+geometry::Point Curve::drawn_point_at(double s) const {
+  s = wrap(s);
+  const size_t i = edge_at(s);
+  const size_t j = (i + 1) % ring_.size();
+  const double t = len_[i] > 0 ? (s - start_[i]) / len_[i] : 0.0;
+  return ring_[i] + t * (ring_[j] - ring_[i]);
+}
+
 double Curve::theta_unwrapped(double s) const {
   const size_t n = ring_.size();
   const size_t i = edge_at(s);

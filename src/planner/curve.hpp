@@ -22,6 +22,8 @@ class Curve {
 
   double length() const { return length_; }
   geometry::Point point_at(double s) const;
+  // The drawn polyline at the same arc length, without fillets: what coverage is promised on.
+  geometry::Point drawn_point_at(double s) const;
   // Heading, unwrapped: grows by +2pi per turn of a counter-clockwise loop.
   double heading_at(double s) const;
   // Mean curvature over [s - w, s + w]: the turning a blade sees between samples.

@@ -15,16 +15,6 @@ using geometry::Point;
 using geometry::Pose;
 constexpr double kPi = std::numbers::pi;
 
-MoveKind kind_of(SectionType t) {
-  switch (t) {
-    case SectionType::O: return MoveKind::O;
-    case SectionType::C: return MoveKind::C;
-    case SectionType::I: return MoveKind::I;
-    case SectionType::S: return MoveKind::S;
-  }
-  return MoveKind::O;
-}
-
 // A branch (paper IV.D, S sections): an arc of radius >= Rmin, or a line, tangent to a
 // pose of a neighbouring trajectory and ending on the target point.
 std::optional<DubinsSegment> tangent_arc(const Pose& from, Point to, double rmin) {
@@ -117,7 +107,7 @@ class Solver {
 
   void step_to(size_t k, int dir) {
     const int sec = in_.sample_section[k];
-    path_.step(pose_of(k, dir), dir * smp_[k].kappa, kind_of(smp_[k].type), sec, 1);
+    path_.step(pose_of(k, dir), dir * smp_[k].kappa, move_kind(smp_[k].type), sec, 1);
     mark(sec, dir);
   }
 
@@ -239,7 +229,7 @@ class Solver {
     }
     if (!next) return true;
     const int next_sec = in_.sample_section[*next];
-    if (!link_backing_up(pose_of(*next, dir), kind_of(smp_[*next].type), next_sec, sec, false,
+    if (!link_backing_up(pose_of(*next, dir), move_kind(smp_[*next].type), next_sec, sec, false,
                          path_.kerf_stack()))
       return false;
     mark(next_sec, dir);
@@ -295,7 +285,7 @@ class Solver {
     const Pose start = pose_of(tail.samples.front(), tail.dir);
     if (geometry::distance(path_.pose().p, start.p) > 1e-9 ||
         std::abs(std::remainder(path_.pose().theta - start.theta, 2 * kPi)) > 1e-9) {
-      if (!link(start, kind_of(smp_[tail.samples.front()].type), in_.sample_section[tail.samples.front()]))
+      if (!link(start, move_kind(smp_[tail.samples.front()].type), in_.sample_section[tail.samples.front()]))
         return;
     }
     // Everything pushed on the kerf stack from here on is retraced at the end.

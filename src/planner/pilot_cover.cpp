@@ -23,16 +23,6 @@ constexpr size_t kMaxHoles = 64;
 // A hole must cut at least this much new curve (mm), or all that is left of its stretch.
 constexpr double kMinGainMm = 1.0;
 
-MoveKind kind_of(SectionType t) {
-  switch (t) {
-    case SectionType::O: return MoveKind::O;
-    case SectionType::C: return MoveKind::C;
-    case SectionType::I: return MoveKind::I;
-    case SectionType::S: return MoveKind::S;
-  }
-  return MoveKind::O;
-}
-
 // How the blade gets from a pilot hole to the curve: from the hole's centre along a Dubins
 // path, or, when the hole touches the curve, straight from the rim where it touches.
 struct Approach {
@@ -264,7 +254,7 @@ class PilotCover {
     const PilotLoop& l = loops_[e.loop];
     for (const auto& [k, pose] : e.follow) {
       const Sample& s = smp(e.loop, k);
-      path_.step(pose, s.corner ? 0.0 : e.dir * s.kappa, kind_of(s.type), (*l.sample_section)[k], 1);
+      path_.step(pose, s.corner ? 0.0 : e.dir * s.kappa, move_kind(s.type), (*l.sample_section)[k], 1);
     }
     if (e.pass) path_.dubins(as_path(*e.pass), MoveKind::S, (*l.sample_section)[e.sample]);
   }

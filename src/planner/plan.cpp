@@ -23,6 +23,16 @@ char to_char(MoveKind k) {
   return '?';
 }
 
+MoveKind move_kind(SectionType t) {
+  switch (t) {
+    case SectionType::O: return MoveKind::O;
+    case SectionType::C: return MoveKind::C;
+    case SectionType::I: return MoveKind::I;
+    case SectionType::S: return MoveKind::S;
+  }
+  return MoveKind::O;
+}
+
 double PathRun::length() const {
   double len = 0.0;
   for (size_t i = 1; i < points.size(); ++i) len += geometry::distance(points[i - 1].pose.p, points[i].pose.p);

@@ -19,6 +19,8 @@ char to_char(SectionType t);
 // What the blade is doing on a stretch of its path (the trajectory's `kind` column).
 enum class MoveKind { O, C, I, S, Link };
 char to_char(MoveKind k);
+// What the blade does on a section of this type when it cuts it.
+MoveKind move_kind(SectionType t);
 
 struct PathPoint {
   geometry::Pose pose;  // heading = cutting direction, also while reversing

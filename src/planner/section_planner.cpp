@@ -43,8 +43,8 @@ void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const Was
       u.length = ds * static_cast<double>(count);
       u.s1 = c.wrap(u.s0 + u.length);
       const size_t every = std::max<size_t>(1, static_cast<size_t>(1.0 / ds));
-      for (size_t j = 0; j <= count; j += every) u.points.push_back(c.point_at(u.s0 + ds * static_cast<double>(j)));
-      u.points.push_back(c.point_at(u.s0 + u.length));
+      for (size_t j = 0; j <= count; j += every) u.points.push_back(c.drawn_point_at(u.s0 + ds * static_cast<double>(j)));
+      u.points.push_back(c.drawn_point_at(u.s0 + u.length));
       // Why: the type of the samples in the stretch.
       int kinds[4] = {0, 0, 0, 0};
       double tightest_round_waste = 0.0;  // curvature bending round the waste (material on the left)

@@ -15,3 +15,6 @@ kerf_test(kerf_samples_test SOURCES samples_test.cpp DEPS kerf_formats kerf_plan
 
 # Sections: independent of flattening density, and the paper's classes on known shapes.
 kerf_test(kerf_sections_test SOURCES sections_test.cpp DEPS kerf_planner)
+
+# Coverage: measured on the drawn curve, as the checker measures it.
+kerf_test(kerf_coverage_test SOURCES coverage_test.cpp DEPS kerf_planner)

@@ -2,6 +2,7 @@
 // stretch is either cut or reported unreachable, and no row breaks the blade's rules.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <sstream>
 
 #include "check/check.hpp"
@@ -69,6 +70,12 @@ TEST_P(RandomShapes, PlanPassesIndependentCheck) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Planner, RandomShapes, ::testing::Range(0u, 210u));
+// KERF_RANDOM_SEEDS=N runs N drawings instead of 210, for a longer search on a quiet machine.
+unsigned seed_count() {
+  const char* n = std::getenv("KERF_RANDOM_SEEDS");
+  return n ? static_cast<unsigned>(std::strtoul(n, nullptr, 10)) : 210u;
+}
+
+INSTANTIATE_TEST_SUITE_P(Planner, RandomShapes, ::testing::Range(0u, seed_count()));
 
 }  // namespace
