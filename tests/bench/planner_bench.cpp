@@ -32,6 +32,27 @@ void BM_PlanSmoothOutline(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSmoothOutline)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
+// The paper's cardioid (a = 300 mm, Rmin 127 mm), drawn with n vertices: the cusp's S run,
+// with its branches and passes, is where the planner spends its time.
+void BM_PlanCardioid(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  kerf::geometry::Polyline ring;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * std::numbers::pi * i / n, a = 300.0;
+    ring.push_back({a * (2 * std::cos(t) - std::cos(2 * t)), a * (2 * std::sin(t) - std::sin(2 * t))});
+  }
+  const kerf::geometry::Outline outline = kerf::geometry::build_outline({{ring, "cardioid"}}, {});
+  const kerf::planner::SectionPlanner planner(kerf::planner::PlannerConfig{});
+  double travel = 0.0;
+  for (auto _ : state) {
+    kerf::planner::Plan plan = planner.solve(outline);
+    travel = plan.total_length();
+    benchmark::DoNotOptimize(plan);
+  }
+  state.counters["travel_mm"] = travel;
+}
+BENCHMARK(BM_PlanCardioid)->Arg(2000)->Arg(20000)->Unit(benchmark::kMillisecond);
+
 void BM_BuildOutline(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   kerf::geometry::Polyline ring;
