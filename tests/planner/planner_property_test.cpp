@@ -34,6 +34,7 @@ check::CheckReport plan_and_check(const geometry::Outline& outline, double rmin,
                                   planner::PilotHoles pilot_holes = planner::PilotHoles::Report) {
   planner::PlannerConfig cfg;
   cfg.rmin = rmin;
+  if (const char* k = std::getenv("KERF_RANDOM_KERF")) cfg.kerf = std::strtod(k, nullptr);
   cfg.pilot_holes = pilot_holes;
   const planner::Plan plan = planner::SectionPlanner(cfg).solve(outline);
   formats::TrajectoryMeta meta;
@@ -53,7 +54,8 @@ TEST_P(RandomShapes, PlanPassesIndependentCheck) {
   const test::RandomShape shape = test::random_shape(seed);
   const geometry::Outline outline = geometry::build_outline(shape.loops, {});
   // Three blades: the paper's, a tighter one, and a much looser one.
-  const double rmin = seed % 3 == 0 ? 127.0 : (seed % 3 == 1 ? 40.0 : 300.0);
+  double rmin = seed % 3 == 0 ? 127.0 : (seed % 3 == 1 ? 40.0 : 300.0);
+  if (const char* r = std::getenv("KERF_RANDOM_RMIN")) rmin = std::strtod(r, nullptr);
   planner::Plan plan;
   const check::CheckReport r = plan_and_check(outline, rmin, &plan);
   EXPECT_TRUE(r.ok()) << shape.name << " rmin=" << rmin << "\n" << summary(r);
@@ -70,7 +72,8 @@ TEST_P(RandomShapes, PlanPassesIndependentCheck) {
   }
 }
 
-// KERF_RANDOM_SEEDS=N runs N drawings instead of 210, for a longer search on a quiet machine.
+// For a longer search on a quiet machine: KERF_RANDOM_SEEDS=N runs N drawings instead of 210,
+// KERF_RANDOM_RMIN=MM plans them all with one blade, KERF_RANDOM_KERF=MM with a kerf width.
 unsigned seed_count() {
   const char* n = std::getenv("KERF_RANDOM_SEEDS");
   return n ? static_cast<unsigned>(std::strtoul(n, nullptr, 10)) : 210u;
