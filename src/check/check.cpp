@@ -670,7 +670,10 @@ class Checker {
       }
       if (rep_.accel) {
         const double dv = std::abs(r.v - p.v);
-        if (dv > *rep_.accel * (1.0 + tol_.accel_relative) * std::max(dt, 0.0) + 2.0 * tol_.speed_resolution) {
+        // t is written to the time resolution: two rows that print the same t may still be
+        // that far apart, as the speed check above allows.
+        if (dv > *rep_.accel * (1.0 + tol_.accel_relative) * (std::max(dt, 0.0) + tol_.time_resolution) +
+                     2.0 * tol_.speed_resolution) {
           const double a = dv / std::max(dt, tol_.time_resolution);
           rec_.add(ViolationKind::Accel, row, r.t, at(r), a, *rep_.accel, [&] {
             return fmt("acceleration %.3f mm/s^2 > %.3f mm/s^2", a, *rep_.accel);

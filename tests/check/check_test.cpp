@@ -253,6 +253,25 @@ TEST(Check, AccelerationAndWheelSpeedLimitsFromMetadata) {
   EXPECT_TRUE(run(b.get(), {}, opt).ok());
 }
 
+// Rows are written with t to 1e-6 s: an event row and a grid row can print the same t while
+// the speed has changed by what the acceleration allows in that much time.
+TEST(Check, AccelerationAllowsRowsThatPrintTheSameTime) {
+  TrajectoryBuilder b = good_circle();
+  b.stop();
+  auto& rows = b.get().rows;
+  const double limit = 50.0;
+  b.get().meta.accel = limit;
+  rows.erase(rows.begin() + 1, rows.end() - 1);  // two rows far apart in time: no other limit
+  rows.back().t = rows.front().t + 1e3;
+  rows.back().v = rows.front().v;
+  formats::TrajectoryRow twin = rows.front();
+  twin.v = rows.front().v + 0.5 * limit * 2e-6;  // within what 2e-6 s of that acceleration allows
+  rows.insert(rows.begin() + 1, twin);
+  EXPECT_EQ(count(run(b.get()), ViolationKind::Accel), 0u);
+  rows[1].v = rows.front().v + 1e-2;  // far more than any acceleration in no time
+  EXPECT_EQ(count(run(b.get()), ViolationKind::Accel), 1u);
+}
+
 TEST(Check, DirAndLabelColumns) {
   TrajectoryBuilder b = good_circle();
   b.stop();
