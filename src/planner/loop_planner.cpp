@@ -440,17 +440,22 @@ class Solver {
 
     // Passes tangent at s in direction dir, if the curve bends towards the material there
     // tighter than Rmin: the approach from the nearest origin and the circle past s.
+    // The circle past a tangent point does not depend on what is chosen: computed once.
+    std::map<std::pair<long, int>, DubinsSegment> beyond_at;
     auto pass_candidate = [&](double s, int dir) -> std::optional<Candidate> {
       const double kq = curve.curvature_at(s, 0.5 * h_);  // material on the left: + = convex
       if (kq * cfg_.rmin <= 1.02) return std::nullopt;
       const Pose at{curve.point_at(s), curve.heading_at(s) + (dir < 0 ? kPi : 0.0)};
-      const DubinsSegment beyond = pass_beyond(at, dir, waste_, cfg_.rmin, cover);
       // A pass that needs more than half a turn to line up is a loop in waste: that
       // stretch is a pilot hole's job, not a branch's.
       std::vector<Candidate> cands;
       dubins_from_origins(at, cands, kPi);
       auto c = first_feasible(cands, 8);
       if (!c) return std::nullopt;
+      const auto key = std::make_pair(std::lround(s * 1e3), dir);
+      auto it = beyond_at.find(key);
+      if (it == beyond_at.end()) it = beyond_at.emplace(key, pass_beyond(at, dir, waste_, cfg_.rmin, cover)).first;
+      const DubinsSegment& beyond = it->second;
       if (beyond.length > 0) {
         c->legs.push_back(as_path(beyond));
         c->length += beyond.length;

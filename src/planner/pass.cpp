@@ -37,13 +37,18 @@ DubinsPath as_path(const DubinsSegment& seg) {
 DubinsSegment pass_beyond(const Pose& at, int side, const WasteMap& waste, double rmin, double cover) {
   const double k = side / rmin;  // bends towards the material, as the curve does
   const DubinsSegment full = arc_from(at, k, rmin);  // never more than a radian
+  // March along the circle while it stays in waste, remembering where it last came within
+  // `cover` of a boundary: past that the circle cuts nothing.
   const double march = 1.0;
-  double ext = 0.0;
-  while (ext < full.length &&
-         waste.segment_in_waste(pose_at(full, ext).p, pose_at(full, std::min(ext + march, full.length)).p))
-    ext = std::min(ext + march, full.length);
-  // Past where it last comes near the curve the circle cuts nothing.
-  while (ext > 0 && waste.clearance(pose_at(full, ext).p) > cover) ext = std::max(0.0, ext - 0.25 * march);
+  double ext = 0.0, near = 0.0;
+  while (ext < full.length) {
+    const double next = std::min(ext + march, full.length);
+    const Point p = pose_at(full, next).p;
+    if (!waste.segment_in_waste(pose_at(full, ext).p, p)) break;
+    ext = next;
+    if (waste.clearance(p) <= cover) near = ext;
+  }
+  ext = near;
   return arc_from(at, k, ext);
 }
 
