@@ -108,6 +108,7 @@ struct Record {
   std::string layer = "0";
   std::string name;  // group 2: block name of BLOCK and INSERT
   int flags = 0;     // group 70
+  int colour = 0;    // group 62; a LAYER with a negative colour is off
   bool paper_space = false;
   // Counts declared for dxflib's arrays (90 LWPOLYLINE, 72/73/74 SPLINE, 76 LEADER),
   // and the groups really present.
@@ -177,6 +178,7 @@ struct Scan {
   std::map<std::string, BlockDef> blocks;  // by upper-case name
   bool has_entities = false;
   std::set<std::string> layers;          // layers named by entities
+  std::set<std::string> hidden_layers;   // upper-case names of frozen or off layers
 };
 
 bool is_sub_record(const std::string& type) { return type == "VERTEX" || type == "SEQEND"; }
@@ -315,6 +317,7 @@ class Scanner {
       case 8: r.layer = std::string(value); break;
       case 2: r.name = std::string(value); break;
       case 70: if (int_value) r.flags = static_cast<int>(*int_value); break;
+      case 62: if (int_value) r.colour = static_cast<int>(*int_value); break;
       case 67: r.paper_space = int_value && *int_value == 1; break;
       default: break;
     }
@@ -458,6 +461,10 @@ class Scanner {
       scan_.blocks[block_key[blk]].entities.push_back(rec);
       scan_.layers.insert(rs[rec].layer);
     }
+    // LAYER table entries: frozen (70 bit 1) or off (negative 62) layers are not drawn.
+    for (const Record& r : rs)
+      if (r.section == Section::Tables && r.type == "LAYER" && ((r.flags & 1) || r.colour < 0))
+        scan_.hidden_layers.insert(upper(r.name));
     for (size_t i = 0; i < rs.size(); ++i) {
       if (rs[i].section != Section::Entities) continue;
       const std::string& t = rs[i].type;
@@ -803,6 +810,11 @@ class Builder {
         note(filtered_, layer, id);
         continue;
       }
+      // What the drawing does not show is not cut, unless --layer names it.
+      if (keep_.empty() && scan_.hidden_layers.count(upper(layer))) {
+        note(hidden_, layer, id);
+        continue;
+      }
       kept_layers_.insert(upper(layer));
       entity(id, layer, ctx);
     }
@@ -1127,6 +1139,16 @@ class Builder {
       drawing_.warnings.push_back("layer filter skipped " + std::to_string(n) + " entities on " +
                                   layers);
     }
+    if (!hidden_.empty()) {
+      size_t n = 0;
+      std::string layers;
+      for (const auto& [l, ids] : hidden_) {
+        n += ids.size();
+        layers += (layers.empty() ? "" : ", ") + l + " (" + std::to_string(ids.size()) + ")";
+      }
+      drawing_.warnings.push_back("skipped " + std::to_string(n) + " entities on frozen or off layers: " + layers +
+                                  "; name a layer with --layer to cut it");
+    }
     for (const std::string& l : opt_.layers)
       if (!kept_layers_.count(upper(l)))
         drawing_.warnings.push_back("layer filter: no entities on layer " + l);
@@ -1143,7 +1165,7 @@ class Builder {
   std::vector<std::string> stack_;
   size_t points_ = 0;
   size_t inserts_ = 0;
-  Bag unsupported_, paper_, tilted_, degenerate_, flattened3d_, fitted_, filtered_;
+  Bag unsupported_, paper_, tilted_, degenerate_, flattened3d_, fitted_, filtered_, hidden_;
 };
 
 std::string read_text(const std::string& path) {

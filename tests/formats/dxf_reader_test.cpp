@@ -134,17 +134,28 @@ class Dxf {
     return entity("INSERT", layer).g(2, name).xy(10, at).g(41, sx).g(42, sy).g(50, rot);
   }
   const std::string& last_handle() const { return last_handle_; }
+  // A LAYER table entry: flags 1 = frozen; a negative colour = off.
+  Dxf& layer(const std::string& name, int flags, int colour) {
+    layers_ += "0\nLAYER\n2\n" + name + "\n70\n" + std::to_string(flags) + "\n62\n" + std::to_string(colour) +
+               "\n6\nCONTINUOUS\n";
+    ++layer_count_;
+    return *this;
+  }
 
   std::string text() const {
     std::string s;
     if (insunits_) s += "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n" + std::to_string(*insunits_) + "\n0\nENDSEC\n";
+    if (!layers_.empty())
+      s += "0\nSECTION\n2\nTABLES\n0\nTABLE\n2\nLAYER\n70\n" + std::to_string(layer_count_) + "\n" + layers_ +
+           "0\nENDTAB\n0\nENDSEC\n";
     if (!blocks_.empty()) s += "0\nSECTION\n2\nBLOCKS\n" + blocks_ + "0\nENDSEC\n";
     return s + "0\nSECTION\n2\nENTITIES\n" + entities_ + "0\nENDSEC\n0\nEOF\n";
   }
 
  private:
   std::optional<int> insunits_;
-  std::string blocks_, entities_;
+  std::string blocks_, entities_, layers_;
+  int layer_count_ = 0;
   std::string* out_ = &entities_;
   int next_handle_ = 0x100;
   std::string last_handle_;
@@ -614,6 +625,26 @@ TEST(DxfEntities, CrLfLineEndingsAndComments) {
 
 // ---------------------------------------------------------------------------------
 // Layers and warnings.
+
+// What the drawing hides is not cut: entities on frozen or off layers are skipped with a
+// warning, unless --layer names the layer.
+TEST(DxfLayers, FrozenAndOffLayersAreSkippedUnlessNamed) {
+  TempDir dir;
+  Dxf dxf;
+  dxf.layer("CUT", 0, 7).layer("FROZEN", 1, 7).layer("OFF", 0, -7);
+  dxf.square(0, 0, 100, "CUT").square(200, 0, 100, "FROZEN").square(400, 0, 100, "OFF");
+  dxf.begin_block("B").square(0, 0, 50, "0").end_block();
+  dxf.insert("B", {0, 300}, 1, 1, 0, "frozen");  // its layer-0 square takes the frozen layer
+  const std::string path = dir.write("hidden.dxf", dxf.text());
+
+  Drawing d = read_dxf(path, {});
+  ASSERT_EQ(d.outline.loops.size(), 1u);
+  expect_box(box(d.outline.loops[0]), 0, 0, 100, 100);
+  EXPECT_TRUE(has_warning(d, "skipped 3 entities on frozen or off layers: FROZEN (1), OFF (1), frozen (1)"))
+      << (d.warnings.empty() ? "" : d.warnings.front());
+  d = read_dxf(path, only({"frozen", "OFF"}));
+  EXPECT_EQ(d.outline.loops.size(), 3u);
+}
 
 TEST(DxfLayers, FilterUsesTheEffectiveLayerCaseInsensitively) {
   TempDir dir;
