@@ -401,7 +401,11 @@ Rs274Result run_rs274(const std::string& exe, const std::string& program, const 
   const std::string in = (dir / (stem + ".ngc")).string(), out = (dir / (stem + ".canon")).string(),
                     log = (dir / (stem + ".log")).string();
   std::ofstream(in) << program;
-  const std::string cmd = exe + " -g '" + in + "' '" + out + "' < /dev/null > '" + log + "' 2>&1";
+  // One rs274 at a time: two running at once (ctest -j2) can die of SIGBUS in LinuxCNC's
+  // shared state. flock(1) is util-linux, on every Debian machine.
+  const std::string lock = (dir / ".rs274.lock").string();
+  const std::string cmd =
+      "flock '" + lock + "' " + exe + " -g '" + in + "' '" + out + "' < /dev/null > '" + log + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   Rs274Result r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
