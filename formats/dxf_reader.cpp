@@ -1122,6 +1122,17 @@ class Builder {
     }
   }
 
+  // "N entities on A (n), B (m)": a bag of entities by layer.
+  static std::string per_layer(const Bag& bag, const std::string& on = "on") {
+    size_t n = 0;
+    std::string layers;
+    for (const auto& [l, ids] : bag) {
+      n += ids.size();
+      layers += (layers.empty() ? "" : ", ") + l + " (" + std::to_string(ids.size()) + ")";
+    }
+    return std::to_string(n) + " entities " + on + " " + layers;
+  }
+
   void report() {
     summarize(unsupported_, "skipped", ": not cuttable geometry");
     summarize(paper_, "skipped", ": only model space is read");
@@ -1129,26 +1140,11 @@ class Builder {
     summarize(degenerate_, "skipped", ": zero length or fewer than two vertices");
     summarize(flattened3d_, "read", " onto the XY plane, dropping z");
     summarize(fitted_, "interpolated", ": a C2 cubic through the fit points (no control points)");
-    if (!filtered_.empty()) {
-      size_t n = 0;
-      std::string layers;
-      for (const auto& [l, ids] : filtered_) {
-        n += ids.size();
-        layers += (layers.empty() ? "" : ", ") + l + " (" + std::to_string(ids.size()) + ")";
-      }
-      drawing_.warnings.push_back("layer filter skipped " + std::to_string(n) + " entities on " +
-                                  layers);
-    }
-    if (!hidden_.empty()) {
-      size_t n = 0;
-      std::string layers;
-      for (const auto& [l, ids] : hidden_) {
-        n += ids.size();
-        layers += (layers.empty() ? "" : ", ") + l + " (" + std::to_string(ids.size()) + ")";
-      }
-      drawing_.warnings.push_back("skipped " + std::to_string(n) + " entities on frozen or off layers: " + layers +
+    if (!filtered_.empty())
+      drawing_.warnings.push_back("layer filter skipped " + per_layer(filtered_));
+    if (!hidden_.empty())
+      drawing_.warnings.push_back("skipped " + per_layer(hidden_, "on frozen or off layers:") +
                                   "; name a layer with --layer to cut it");
-    }
     for (const std::string& l : opt_.layers)
       if (!kept_layers_.count(upper(l)))
         drawing_.warnings.push_back("layer filter: no entities on layer " + l);
