@@ -181,6 +181,35 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
   size_t keep = n;
   if (!is_hole) {
     if (extreme < n) keep = union_find(parent, extreme);
+    // A run whose disc slides straight out, along its normal, until it clears the loop's
+    // bounding box is in the waste around the loop too, however the inner stretches between
+    // it and its neighbours bend: a shallow bay is not a pocket.
+    if (extreme < n) {
+      geometry::BBox box;
+      for (const Sample& sm : samples) box.add(sm.p);
+      auto slides_out = [&](const Sample& sm) {
+        const Point c = sm.disc_centre, d = (1.0 / r) * (c - sm.p);
+        double t = INFINITY;  // along d until the disc is clear of the box
+        if (d.x > 1e-9) t = std::min(t, (box.xmax + r - c.x) / d.x);
+        if (d.x < -1e-9) t = std::min(t, (box.xmin - r - c.x) / d.x);
+        if (d.y > 1e-9) t = std::min(t, (box.ymax + r - c.y) / d.y);
+        if (d.y < -1e-9) t = std::min(t, (box.ymin - r - c.y) / d.y);
+        return std::isfinite(t) && centres_connected(waste, c, c + std::max(t, 0.0) * d, r, eps);
+      };
+      for (size_t i = 0; i < run_first.size(); ++i) {
+        const size_t a = run_first[i];
+        if (union_find(parent, a) == union_find(parent, extreme)) continue;
+        // The run's first, middle and last samples.
+        size_t len = 1;
+        while (samples[(a + len) % n].on_closure && len < n) ++len;
+        for (size_t k : {a, (a + len / 2) % n, (a + len - 1) % n})
+          if (slides_out(samples[k])) {
+            union_join(parent, a, extreme);
+            break;
+          }
+      }
+      keep = union_find(parent, extreme);
+    }
   } else {
     double best = 0;
     for (size_t k = 0; k < n; ++k)
