@@ -38,27 +38,35 @@ CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve,
   return mask;
 }
 
-size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg) {
-  size_t marked = 0;
-  if (pts.empty()) return marked;
-  const double tol = covered_within(cfg);
+std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,
+                                  const std::vector<geometry::Point>& pts, double tol) {
+  std::vector<size_t> out;
+  if (pts.empty()) return out;
   geometry::BBox box;
   for (geometry::Point p : pts) box.add(p);
-  for (size_t k = 0; k < mask.covered.size(); ++k) {
-    if (mask.covered[k]) continue;
-    const geometry::Point q = mask.at[k];
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const geometry::Point q = targets[k];
     if (q.x < box.xmin - tol || q.x > box.xmax + tol || q.y < box.ymin - tol || q.y > box.ymax + tol) continue;
     for (size_t j = 0; j < pts.size(); ++j) {
       const geometry::Point a = pts[j], d = (j + 1 < pts.size() ? pts[j + 1] : a) - a;
       const double len2 = geometry::dot(d, d);
       const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
       if (geometry::distance(q, a + u * d) <= tol) {
-        mask.covered[k] = true;
-        ++marked;
+        out.push_back(k);
         break;
       }
     }
   }
+  return out;
+}
+
+size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg) {
+  size_t marked = 0;
+  for (size_t k : near_polyline(mask.at, pts, covered_within(cfg)))
+    if (!mask.covered[k]) {
+      mask.covered[k] = true;
+      ++marked;
+    }
   return marked;
 }
 

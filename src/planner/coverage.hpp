@@ -23,6 +23,10 @@ struct CoverageMask {
 CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg);
 
 // Marks the samples of `mask` within that tolerance of the polyline `pts`.
+// Indices of the `targets` within `tol` of the polyline `pts` (a single point counts too).
+std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,
+                                  const std::vector<geometry::Point>& pts, double tol);
+
 // Returns how many were not marked before.
 size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg);
 

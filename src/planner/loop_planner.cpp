@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "planner/coverage.hpp"
 #include "planner/pass.hpp"
 
 namespace kerf::planner {
@@ -335,28 +336,7 @@ class Solver {
     std::vector<bool> done(steps + 1, false);
     for (size_t i = 0; i <= steps; ++i) pts_fine[i] = curve.point_at(s_of(i));
     // Fine points within `cover` of a sampled path.
-    auto covered_by = [&](const std::vector<Point>& pts) {
-      std::vector<size_t> out;
-      if (pts.empty()) return out;
-      geometry::BBox box;
-      for (Point p : pts) box.add(p);
-      for (size_t i = 0; i <= steps; ++i) {
-        const Point q = pts_fine[i];
-        if (q.x < box.xmin - cover || q.x > box.xmax + cover || q.y < box.ymin - cover ||
-            q.y > box.ymax + cover)
-          continue;
-        for (size_t j = 0; j < pts.size(); ++j) {
-          const Point a = pts[j], d = (j + 1 < pts.size() ? pts[j + 1] : a) - a;
-          const double len2 = geometry::dot(d, d);
-          const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-          if (geometry::distance(q, a + u * d) <= cover) {
-            out.push_back(i);
-            break;
-          }
-        }
-      }
-      return out;
-    };
+    auto covered_by = [&](const std::vector<Point>& pts) { return near_polyline(pts_fine, pts, cover); };
 
     // Chosen branches, as a forest: roots leave from a tail pose, the others from a pose of
     // their parent.
