@@ -1,8 +1,13 @@
 # One target per reader, so each third-party parser stays PRIVATE to its own code.
-kerf_library(kerf_format_common
-  SOURCES drawing.cpp digest.cpp
-  PUBLIC_DEPS kerf_geometry
+# The error type and file digests: no geometry, so kerf-run, kerf-sim and kerf diff link
+# kerf's own formats without CGAL.
+kerf_library(kerf_format_base
+  SOURCES input_error.cpp digest.cpp
   PRIVATE_DEPS OpenSSL::Crypto)
+
+kerf_library(kerf_format_common
+  SOURCES drawing.cpp
+  PUBLIC_DEPS kerf_format_base kerf_geometry)
 
 kerf_library(kerf_format_dxf
   SOURCES dxf_reader.cpp
@@ -26,13 +31,13 @@ kerf_library(kerf_formats
 # The trajectory file (docs/formats.md): written by the planner, read by kerf check.
 kerf_library(kerf_format_trajectory
   SOURCES trajectory.cpp
-  PUBLIC_DEPS kerf_format_common kerf_format_atomic
+  PUBLIC_DEPS kerf_format_base kerf_format_atomic
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # Tool profiles (TOML).
 kerf_library(kerf_format_profile
   SOURCES profile.cpp
-  PUBLIC_DEPS kerf_format_common
+  PUBLIC_DEPS kerf_format_base
   PRIVATE_DEPS PkgConfig::TOMLPP)
 
 kerf_library(kerf_format_atomic

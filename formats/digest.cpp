@@ -7,7 +7,7 @@
 #include <fstream>
 #include <memory>
 
-#include "formats/drawing.hpp"
+#include "formats/input_error.hpp"
 
 namespace kerf::formats {
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/input_error.hpp"
 #include "geometry/chain.hpp"
 #include "geometry/outline.hpp"
 #include "geometry/tolerance.hpp"
@@ -35,17 +36,6 @@ struct Drawing {
   geometry::Outline outline;
 };
 
-// Bad input: names the file, where in it (entity, line, element; may be empty) and why.
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string file, std::string where, std::string reason);
-  const std::string& file() const { return file_; }
-  const std::string& where() const { return where_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string file_, where_, reason_;
-};
 
 // mm per unit for "mm", "cm", "m", "in", "ft", "pt", "px" (96 per inch); nullopt otherwise.
 std::optional<double> mm_per_named_unit(const std::string& unit);

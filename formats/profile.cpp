@@ -7,7 +7,7 @@
 #include <string_view>
 #include <toml++/toml.h>
 
-#include "formats/drawing.hpp"
+#include "formats/input_error.hpp"
 
 namespace kerf::formats {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "formats/atomic_file.hpp"
-#include "formats/drawing.hpp"
+#include "formats/input_error.hpp"
 
 namespace kerf::formats {
 

@@ -8,6 +8,17 @@ add_executable(kerf_bench ${KERF_BENCH_SOURCES})
 kerf_apply_flags(kerf_bench)
 target_link_libraries(kerf_bench PRIVATE kerf_planner benchmark::benchmark)
 
+# kerf-run's MPC solve times (N = 10, 20, 40).
+if(TARGET kerf_mpc)
+  target_sources(kerf_bench PRIVATE mpc_bench.cpp)
+  target_link_libraries(kerf_bench PRIVATE kerf_mpc)
+endif()
+# kerf diff on a long log.
+if(TARGET kerf_diff)
+  target_sources(kerf_bench PRIVATE diff_bench.cpp)
+  target_link_libraries(kerf_bench PRIVATE kerf_diff)
+endif()
+
 # OMPL is the reference to compare with; the benchmarks of our own code run without it.
 if(OMPL_FOUND)
   target_link_libraries(kerf_bench PRIVATE kerf_dep_ompl)

@@ -1,0 +1,1 @@
+# kerf_diff: planned against logged paths.

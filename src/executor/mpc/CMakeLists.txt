@@ -1,0 +1,1 @@
+# kerf_mpc: the Ipopt MPC controller. No other kerf library.

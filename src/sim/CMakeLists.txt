@@ -1,0 +1,1 @@
+# kerf_sim: the simulated robot behind kerf-sim.
