@@ -1,7 +1,7 @@
 // SVG reader: libxml2 parses, svg++ walks the tree, parses path data, transforms and basic
 // shapes, and hands us absolute path commands; we flatten, map to mm and build the Outline.
 //
-// Mapping (DESIGN.md §3): a point (x, y) in the root <svg>'s user space becomes
+// Mapping (docs/design.md, Conventions): a point (x, y) in the root <svg>'s user space becomes
 // (x·s, −y·s) mm, where s is mm per user unit. It is a flip about the user-space origin with
 // no page-height offset, so a drawing symmetric about y = 0 looks the same as its DXF.
 // The viewBox origin and its alignment move the page, not the parts: they are not applied.

@@ -1,4 +1,4 @@
-// kerf check: the independent verifier of a trajectory against its drawing (DESIGN.md 6).
+// kerf check: the independent verifier of a trajectory against its drawing (docs/design.md, Contracts).
 // It uses only formats/ and geometry/, never the planner or the timing code, so that a
 // planner bug cannot hide itself. See docs/check.md for what each check does and why.
 #pragma once
@@ -16,7 +16,7 @@
 
 namespace kerf::check {
 
-// The six checks of DESIGN.md 6, in its order.
+// The six checks of docs/check.md, in its order.
 enum class Check { Motion, Curvature, Reverse, Part, Coverage, Limits };
 inline constexpr size_t kCheckCount = 6;
 
@@ -70,7 +70,7 @@ struct Tolerances {
   // (4) Depth into material allowed for the path widened by half the kerf: the drawing's
   // chord tolerance (0.01) plus the interpolation bound (0.05), rounded up.
   double part_penetration = 0.1;
-  // (5) DESIGN.md 6: L sampled at <= 0.5 mm, each sample within 0.25 mm of the path.
+  // (5) docs/check.md: L sampled at <= 0.5 mm, each sample within 0.25 mm of the path.
   double coverage_distance = 0.25;
   double coverage_step = 0.5;
   // (5) Samples of L this near a reported unreachable polyline are excluded: plan.json

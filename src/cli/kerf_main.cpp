@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;  // usage errors are status 2 (DESIGN.md 6)
+    return rc == 0 ? 0 : 2;  // usage errors are status 2 (docs/design.md, Contracts)
   }
   return status;
 }

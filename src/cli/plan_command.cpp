@@ -1,4 +1,4 @@
-// `kerf plan INPUT... -o OUTDIR`: drawings to cut programs (DESIGN.md 6).
+// `kerf plan INPUT... -o OUTDIR`: drawings to cut programs (docs/design.md, Contracts).
 #include <unistd.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The section planner (paper Algorithm 1, made precise in DESIGN.md 5): one entry point
+// The section planner (paper Algorithm 1, made precise in docs/design.md): one entry point
 // from an Outline to a Plan. setup (the constructor takes the config) -> solve -> status.
 // Not here: reading drawings, timing (src/timing), writing files (exporters/).
 #pragma once

@@ -1,4 +1,4 @@
-// The `kerf` command as users run it: exit statuses (DESIGN.md 6), one clear message per bad
+// The `kerf` command as users run it: exit statuses (docs/design.md, Contracts), one clear message per bad
 // input, and nothing half-written or clobbered.
 #include <gtest/gtest.h>
 

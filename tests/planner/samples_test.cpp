@@ -96,7 +96,7 @@ TEST(Samples, PlansPassCheckAndMatchGoldenSummaries) {
   }
 }
 
-// The paper's cardioid (DESIGN.md 9: a = 300 mm, Rmin 127 mm), drawn as SVG and as DXF:
+// The paper's cardioid (docs/design.md, Figures to beat: a = 300 mm, Rmin 127 mm), drawn as SVG and as DXF:
 // the targets. The authors' plan travels 8.62 m and stops about 7 mm short of the
 // cusp; ours must be complete, reach the cusp tip and travel at most 6.9 m.
 class PaperCardioid : public ::testing::TestWithParam<std::string> {};

@@ -1,4 +1,4 @@
-// Sections do not depend on how densely the drawing was flattened (DESIGN.md 5.2), and the
+// Sections do not depend on how densely the drawing was flattened (docs/design.md, planner step 2), and the
 // classes follow the paper's definitions on shapes whose answer is known.
 #include <gtest/gtest.h>
 
