@@ -5,3 +5,4 @@ kerf_library(kerf_cli
                kerf_format_atomic kerf_exporter_report kerf_exporter_gcode)
 
 kerf_executable(kerf SOURCES kerf_main.cpp DEPS kerf_cli)
+kerf_executable(kerf-sim SOURCES kerf_sim_main.cpp DEPS kerf_sim CLI11::CLI11)
