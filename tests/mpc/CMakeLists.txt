@@ -1,1 +1,3 @@
-# Tests of src/mpc.
+# Tests of src/executor/mpc (ctest names start with Mpc).
+kerf_test(MpcDerivativesTest SOURCES mpc_derivatives_test.cpp DEPS kerf_mpc)
+kerf_test(MpcClosedLoopTest SOURCES mpc_closed_loop_test.cpp DEPS kerf_mpc)
