@@ -1,0 +1,1 @@
+// MPC solve-time benchmark: written below.

@@ -1,0 +1,131 @@
+// Closed loop on the ideal model, in process: the test moves the robot itself (exact arcs,
+// tests/mpc/reference_paths.hpp), the controller sees the true pose and its u[0] is applied
+// for one step. Checks convergence onto a line, a circle and a retraced kerf, and the blade's
+// constraints on every command.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "executor/mpc/mpc.hpp"
+#include "tests/mpc/reference_paths.hpp"
+
+namespace kerf::test::mpc {
+namespace {
+
+using executor::MpcConfig;
+using executor::MpcController;
+using executor::MpcStatus;
+
+// Curvature within 1/Rmin up to this relative slack: the controller projects its commands
+// exactly, so only rounding remains.
+constexpr double kCurvatureSlack = 1e-6;
+// The required accuracy once settled (mm), and how long the controller has to get there
+// from 5 mm off (s): at 26.6 mm/s, 4 s is about 106 mm of travel, under one wheel base of
+// turning radius per mm of error.
+constexpr double kSettledMm = 0.5;
+constexpr double kSettleS = 4.0;
+
+struct LoopStats {
+  double worst_after_settle = 0.0;  // mm of cross-track error after kSettleS
+  int failed = 0;
+};
+
+// Checks the constraints of the command `u` in motion `m`; returns false (and records a test
+// failure) if one is broken.
+void expect_allowed(const WheelSpeeds& u, Motion m, const MpcConfig& c, double t) {
+  const double v = 0.5 * (u.left + u.right);
+  const double w = (u.right - u.left) / c.wheel_base;
+  EXPECT_LE(std::abs(u.left), c.wheel_max) << "t " << t;
+  EXPECT_LE(std::abs(u.right), c.wheel_max) << "t " << t;
+  switch (m) {
+    case Motion::Stopped:
+      EXPECT_EQ(u.left, 0.0) << "t " << t;
+      EXPECT_EQ(u.right, 0.0) << "t " << t;
+      break;
+    case Motion::Forward:
+      EXPECT_GE(v, 0.0) << "backing up while cutting forward, t " << t;
+      EXPECT_LE(std::abs(w), std::abs(v) / c.rmin * (1.0 + kCurvatureSlack)) << "t " << t;
+      break;
+    case Motion::Reverse:
+      EXPECT_LE(v, 0.0) << "moving forward on a reverse step, t " << t;
+      EXPECT_LE(std::abs(w), std::abs(v) / c.rmin * (1.0 + kCurvatureSlack)) << "t " << t;
+      break;
+  }
+}
+
+// Runs the loop for `duration` s from `start`; `cross_track` measures the error of a pose.
+LoopStats run_loop(const Path& path, Pose2 start, double duration,
+                   const std::function<double(const Pose2&)>& cross_track,
+                   const MpcConfig& config = MpcConfig{}) {
+  MpcController mpc(config);
+  LoopStats stats;
+  Pose2 pose = start;
+  const int steps = static_cast<int>(std::lround(duration / config.step));
+  for (int i = 0; i < steps; ++i) {
+    const double t = i * config.step;
+    const auto ref = horizon(path, t, config.horizon, config.step);
+    const auto result = mpc.solve(pose, ref);
+    EXPECT_EQ(result.u.size(), ref.size());
+    if (result.status != MpcStatus::Solved) ++stats.failed;
+    const WheelSpeeds u = result.status == MpcStatus::Solved ? result.u[0] : ref[0].ff;
+    expect_allowed(u, ref[0].motion, config, t);
+    pose = step_exact(pose, u, config.step, config.wheel_base);
+    if (t + config.step >= kSettleS) {
+      stats.worst_after_settle = std::max(stats.worst_after_settle, std::abs(cross_track(pose)));
+    }
+  }
+  return stats;
+}
+
+TEST(MpcClosedLoop, ConvergesOntoALineFrom5mmOff) {
+  for (double offset : {5.0, -5.0}) {
+    const LoopStats s = run_loop(line_path(), {0.0, offset, 0.0}, 8.0,
+                                 [](const Pose2& p) { return p.y; });
+    EXPECT_EQ(s.failed, 0);
+    EXPECT_LT(s.worst_after_settle, kSettledMm) << "offset " << offset;
+  }
+}
+
+TEST(MpcClosedLoop, ConvergesOntoACircleOfRadius120From5mmOff) {
+  constexpr double kRadius = 120.0;  // the paper's test circle
+  const Path path = circle_path(kRadius);
+  for (double offset : {5.0, -5.0}) {
+    const Pose2 start{kRadius + offset, 0.0, 0.5 * std::numbers::pi};
+    const LoopStats s = run_loop(path, start, 10.0, [&](const Pose2& p) {
+      return std::hypot(p.x, p.y) - kRadius;
+    });
+    EXPECT_EQ(s.failed, 0);
+    EXPECT_LT(s.worst_after_settle, kSettledMm) << "offset " << offset;
+  }
+}
+
+TEST(MpcClosedLoop, TracksARetracedKerf) {
+  // 3 s forward, 1 s stopped, 4 s backwards along the same line, from 2 mm off.
+  const Path path = retrace_path(3.0, 1.0);
+  const LoopStats s = run_loop(path, {0.0, 2.0, 0.0}, 8.0, [](const Pose2& p) { return p.y; });
+  EXPECT_EQ(s.failed, 0);
+  EXPECT_LT(s.worst_after_settle, kSettledMm);
+}
+
+TEST(MpcClosedLoop, ReversingEndsWhereTheKerfStarted) {
+  const Path path = retrace_path(3.0, 1.0);
+  MpcConfig config;
+  MpcController mpc(config);
+  Pose2 pose{0.0, 0.0, 0.0};
+  double farthest = 0.0;
+  for (int i = 0; i < 160; ++i) {  // 8 s
+    const auto ref = horizon(path, i * config.step, config.horizon, config.step);
+    const auto result = mpc.solve(pose, ref);
+    ASSERT_EQ(result.status, MpcStatus::Solved) << "step " << i;
+    pose = step_exact(pose, result.u[0], config.step);
+    farthest = std::max(farthest, pose.x);
+  }
+  EXPECT_NEAR(farthest, 3.0 * kFeed, 2.0);  // it went out about 80 mm
+  EXPECT_NEAR(pose.x, path.pose(8.0).x, 2.0);  // and came back with the reference
+  EXPECT_NEAR(pose.theta, 0.0, 0.01);          // backwards, not turned round
+}
+
+}  // namespace
+}  // namespace kerf::test::mpc
