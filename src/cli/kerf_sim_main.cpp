@@ -2,6 +2,7 @@
 // Thin: the simulator lives in kerf_sim.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <random>
 
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile_path, "simulator profile TOML ([sim] table; docs/sim.md)")
       ->check(CLI::ExistingFile);
   app.add_option("--start", start, "initial pose of the blade point X,Y,THETA (mm, mm, rad); default 0,0,0");
-  app.add_option("--link", o.link, "also make PATH a symlink to the pseudo-terminal");
+  app.add_option("--link", o.link, "also make this path a symlink to the pseudo-terminal (an old symlink is replaced)");
   app.add_option("--pose-port", o.pose_port, "UDP port on 127.0.0.1 for the pose feed")
       ->check(CLI::Range(1, 65535))->capture_default_str();
   app.add_option("--truth", o.truth_path, "ground-truth CSV, one row per 10 ms (t s, x y mm, theta rad, "
@@ -47,12 +48,14 @@ int main(int argc, char** argv) {
                  "default 50), wheel-stall[:left|right], serial-freeze[:S] (s, default for ever), "
                  "bump[:left|right|both], wheel-drop[:left|right|both]; repeatable");
   app.add_option("--time-scale", o.time_scale, "run the clock K times faster than the wall clock")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->capture_default_str();
   auto* seed_opt = app.add_option("--seed", seed, "seed of the pose noise (default: random, logged)");
   try {
     app.parse(argc, argv);
     for (const std::string& f : faults) o.setup.faults.push_back(kerf::sim::parse_fault(f));
     if (!start.empty()) o.setup.start = kerf::sim::parse_start(start);
+    if (!(o.time_scale > 0) || !std::isfinite(o.time_scale))
+      throw kerf::sim::UsageError("--time-scale must be a number > 0");
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kUsage;

@@ -64,3 +64,13 @@ inline constexpr double kGoldenLengthRelative = 0.01;
 // (the planner's waste tolerance).
 inline constexpr double kPilotHoleClearanceMm = 0.02;
 }  // namespace kerf::test
+
+namespace kerf::test {
+// kerf-sim integrates each 1 ms step along the exact arc, so a pose stays on its circle up
+// to rounding: a few ulps of the coordinates per step, 16 eps per step is generous.
+inline constexpr double kSimArcRoundingPerStep = 16 * 2.220446049250313e-16;
+// The truth log prints wheel speeds with 3 decimals (half a unit of the last: 5e-4 mm/s).
+inline constexpr double kSimTruthSpeedMmS = 5e-4;
+// ... and poses with 4 decimals for x and y (mm) and 6 for theta (rad).
+inline constexpr double kSimTruthXyMm = 5e-5;
+}  // namespace kerf::test
