@@ -139,10 +139,10 @@ TEST(SimPackets, GroupsCarryPackets7And14) {
   EXPECT_EQ(packet_length(19), 2);
   // Each group's length is the sum of its packets' (groups: 0 = 7-26, ..., 6 = 7-42).
   const std::pair<int, int> groups[] = {{7, 26}, {7, 16}, {17, 20}, {21, 26}, {27, 34}, {35, 42}, {7, 42}};
-  for (int g = 0; g < 7; ++g) {
+  for (int grp = 0; grp < 7; ++grp) {
     int sum = 0;
-    for (int p = groups[g].first; p <= groups[g].second; ++p) sum += *packet_length(static_cast<std::uint8_t>(p));
-    EXPECT_EQ(packet_length(static_cast<std::uint8_t>(g)), sum) << g;
+    for (int p = groups[grp].first; p <= groups[grp].second; ++p) sum += *packet_length(static_cast<std::uint8_t>(p));
+    EXPECT_EQ(packet_length(static_cast<std::uint8_t>(grp)), sum) << grp;
   }
   EXPECT_FALSE(packet_length(43).has_value());
 }
