@@ -6,3 +6,4 @@ kerf_library(kerf_cli
 
 kerf_executable(kerf SOURCES kerf_main.cpp DEPS kerf_cli)
 kerf_executable(kerf-sim SOURCES kerf_sim_main.cpp DEPS kerf_sim CLI11::CLI11)
+kerf_executable(kerf-run SOURCES kerf_run_main.cpp DEPS kerf_executor CLI11::CLI11)

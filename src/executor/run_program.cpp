@@ -1,0 +1,157 @@
+#include "executor/run_program.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "executor/clock.hpp"
+#include "executor/controller.hpp"
+#include "executor/executor.hpp"
+#include "executor/pose_feed.hpp"
+#include "executor/reference.hpp"
+#include "executor/robot_link.hpp"
+#include "executor/run_log.hpp"
+#include "executor/run_profile.hpp"
+#include "executor/serial_port.hpp"
+#include "executor/sim_child.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/digest.hpp"
+#include "formats/input_error.hpp"
+#include "formats/trajectory.hpp"
+
+namespace kerf::executor {
+
+namespace {
+
+// Wall seconds kerf-sim may take to print its serial line.
+constexpr double kSimStartWall = 10.0;
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string number(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+std::vector<std::string> sim_arguments(const RunOptions& o, const formats::TrajectoryRow& first, int pose_port) {
+  std::vector<std::string> args{
+      "--start", number(first.x + o.sim_start[0]) + "," + number(first.y + o.sim_start[1]) + "," + number(first.theta + o.sim_start[2]),
+      "--pose-port", std::to_string(pose_port), "--truth", truth_path_for(o.log), "--time-scale", number(o.time_scale)};
+  if (o.sim_profile) args.insert(args.end(), {"--profile", *o.sim_profile});
+  for (const std::string& f : o.sim_faults) args.insert(args.end(), {"--fault", f});
+  args.insert(args.end(), o.sim_args.begin(), o.sim_args.end());
+  return args;
+}
+
+MpcConfig mpc_config(const RunProfile& p, const formats::Trajectory& plan) {
+  MpcConfig c;
+  c.horizon = p.control.horizon;
+  c.step = p.control.step;
+  c.wheel_base = p.robot.wheel_base;
+  c.wheel_max = p.robot.wheel_max;
+  c.rmin = plan.meta.rmin;
+  c.weights = {p.control.weight_cross_track, p.control.weight_along_track, p.control.weight_heading, p.control.weight_input};
+  c.max_iterations = p.control.max_iterations;
+  return c;
+}
+
+void write_log_head(RunLog& log, const RunOptions& o, const std::string& sha, const RunProfile& profile,
+                    const formats::Trajectory& plan, const std::optional<LoggedRun>& resumed) {
+  if (resumed) {
+    log.comment("resumed at progress " + number(resumed->last_progress) + " s after " + number(resumed->last_t) + " s");
+    return;
+  }
+  log.comment("kerf-run-log 1");
+  log.comment("program " + o.plan + " sha256 " + sha);
+  log.comment("kerf_version " KERF_VERSION);
+  log.comment("time_scale " + number(o.time_scale));
+  log.comment("plan.rmin " + number(plan.meta.rmin));
+  for (const std::string& line : describe(profile)) log.comment(line);
+  log.header();
+}
+
+// Everything after the inputs are read: the sim, the link, the loop.
+int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory plan, const std::string& sha,
+          const std::optional<LoggedRun>& resumed, const std::atomic<int>& signal) {
+  ScaledClock clock(o.time_scale);
+  const int pose_port = o.pose_port ? *o.pose_port : (o.sim ? 0 : profile.pose.port);
+  PoseFeed poses(pose_port, profile.pose, clock);
+  std::unique_ptr<SimChild> sim;
+  std::string device = o.port.value_or("");
+  if (o.sim) {
+    sim = std::make_unique<SimChild>(find_sim_executable(), sim_arguments(o, plan.rows.front(), poses.port()), kSimStartWall);
+    device = sim->device();
+  }
+  SerialPort port(device, profile.link.baud);
+  const Reference reference(std::move(plan), profile.robot.wheel_base);
+  std::unique_ptr<Controller> controller = make_mpc_controller(mpc_config(profile, reference.trajectory()));
+  RunLog log(o.log, resumed.has_value());
+  write_log_head(log, o, sha, profile, reference.trajectory(), resumed);
+  RobotLink link(port, profile.link, clock);
+  StatusLine status(::isatty(STDERR_FILENO) == 1, clock.wall_per_second());
+  poses.start();
+  ExecutorParts parts{clock, link, poses, log, *controller, reference, profile, status, signal};
+  Executor executor(parts, resumed ? resumed->last_t : 0.0);
+  RunSummary s;
+  try {
+    s = executor.run(resumed ? resumed->last_progress : reference.start_time(), resumed.has_value());
+  } catch (const ResumeRefused& e) {
+    log.comment(std::string("resume refused: ") + e.what());
+    std::cerr << "kerf-run: cannot resume: " << e.what() << "\n";
+    return 1;
+  }
+  poses.stop();
+  if (o.json) std::cout << summary_json(s) << std::endl;
+  char buf[200];
+  std::snprintf(buf, sizeof buf, " after %.1f s (plan at %.1f of %.1f s); cross-track peak %.2f mm, RMS %.2f mm", s.duration,
+                s.progress, reference.end_time(), s.peak_cross_track, s.rms_cross_track);
+  std::cerr << "kerf-run: " << status_word(s.status) << ": " << s.reason << buf << "\n";
+  return s.status == RunStatus::Done ? 0 : 1;
+}
+
+}  // namespace
+
+std::string truth_path_for(const std::string& log_path) {
+  std::string base = log_path;
+  if (ends_with(base, ".csv")) base.resize(base.size() - 4);
+  if (ends_with(base, ".log")) base.resize(base.size() - 4);
+  return base + ".truth.csv";
+}
+
+int run_program(const RunOptions& o, const std::atomic<int>& signal) {
+  try {
+    const RunProfile profile = o.robot ? read_run_profile(*o.robot) : default_run_profile();
+    formats::Trajectory plan = formats::read_trajectory(o.plan);
+    if (plan.rows.empty()) throw formats::InputError(o.plan, "", "the trajectory has no rows");
+    const std::string sha = formats::sha256_of_file(o.plan);
+    std::optional<LoggedRun> resumed;
+    if (o.resume) {
+      resumed = read_run_log(*o.resume);
+      if (!resumed->program_sha256.empty() && resumed->program_sha256 != sha)
+        throw formats::InputError(*o.resume, "", "was run from a different program (sha256 " + resumed->program_sha256 + ")");
+      if (resumed->last_status == RunStatus::Done)
+        throw formats::InputError(*o.resume, "", "that run finished: nothing to resume");
+    }
+    return drive(o, profile, std::move(plan), sha, resumed, signal);
+  } catch (const formats::InputError& e) {
+    std::cerr << "kerf-run: " << e.what() << "\n";
+  } catch (const formats::WriteError& e) {
+    std::cerr << "kerf-run: cannot write " << e.file() << ": " << e.reason() << "\n";
+  } catch (const SerialError& e) {
+    std::cerr << "kerf-run: serial link: " << e.what() << "\n";
+  } catch (const SimError& e) {
+    std::cerr << "kerf-run: simulator: " << e.what() << "\n";
+  } catch (const std::runtime_error& e) {
+    std::cerr << "kerf-run: " << e.what() << "\n";
+  }
+  return 1;
+}
+
+}  // namespace kerf::executor
