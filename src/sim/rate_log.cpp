@@ -6,7 +6,7 @@ namespace kerf::sim {
 
 void RateLog::say(LogTopic topic, double t, const std::string& message) {
   Topic& s = topics_[static_cast<std::size_t>(topic)];
-  if (topic != LogTopic::Info && t - s.last < interval_) {
+  if (t - s.last < interval_) {
     ++s.held;
     return;
   }

@@ -10,7 +10,7 @@
 namespace kerf::sim {
 
 enum class LogTopic {
-  UnknownOpcode, Unsupported, IgnoredDrive, Clamped, Packets, SerialWrite, Info, Count_
+  UnknownOpcode, Unsupported, IgnoredDrive, Clamped, Packets, SerialWrite, Count_
 };
 
 // Usage: RateLog log(std::cerr); log.say(topic, t, "message") from anywhere in the loop.

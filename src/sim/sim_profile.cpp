@@ -142,8 +142,8 @@ std::string describe(const SimProfile& p) {
   wheel("left", p.left);
   wheel("right", p.right);
   const formats::DwellLaw& d = p.left.reversal_dwell;
-  s << "reversal_dwell " << d.slow << " s below " << d.slow_below << " mm/s, else " << d.intercept
-    << " + " << d.slope << " * speed s\n"
+  s << "reversal_dwell.slow_below " << d.slow_below << '\n' << "reversal_dwell.slow " << d.slow << '\n'
+    << "reversal_dwell.intercept " << d.intercept << '\n' << "reversal_dwell.slope " << d.slope << '\n'
     << "link_latency " << p.link_latency << '\n' << "pose.latency " << p.pose_latency << '\n'
     << "pose.sigma_xy " << p.pose_sigma_xy << '\n' << "pose.sigma_theta " << p.pose_sigma_theta << '\n'
     << "pose.rate " << p.pose_rate << '\n';
