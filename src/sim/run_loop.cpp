@@ -124,8 +124,8 @@ RunEnd run_simulator(const RunOptions& o, std::ostream& out, std::ostream& err) 
     outputs.set_time(clock.now());
     sim.advance_to(clock.now());
     if (sim.start_seen() && pty.holding()) pty.release_hold();
-    if (truth && clock.wall_since_start() >= flush_due) {
-      truth->flush();
+    if (clock.wall_since_start() >= flush_due) {
+      if (truth) truth->flush();
       flush_due = clock.wall_since_start() + kFlushWall;
     }
     const bool frozen = sim.serial_frozen();
