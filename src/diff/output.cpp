@@ -72,22 +72,20 @@ void set_lines(std::string& out, const std::string& indent, const ErrorSet& s) {
   out += indent + "heading      " + line_of(s.heading, kDegPerRad, "deg", "%.2f") + "\n";
 }
 
+// One line per group: the cross-track figures, and the peaks of lag and heading.
+std::string group_line(const std::string& name, const ErrorSet& s) {
+  return "  " + name + " (" + std::to_string(s.cross_track.rows) + " rows): cross-track max " +
+         format("%.3f", s.cross_track.max) + " rms " + format("%.3f", s.cross_track.rms) + " p95 " +
+         format("%.3f mm", s.cross_track.p95) + "; lag max " + format("%.3f s", s.along_track.max) + "; heading max " +
+         format("%.2f deg", s.heading.max * kDegPerRad) + "\n";
+}
+
 void group_text(std::string& out, const DiffResult& r) {
-  for (const KindFigures& k : r.kinds) {
-    out += "  kind " + std::string(1, k.kind) + " (" + std::to_string(k.errors.cross_track.rows) + " rows)\n";
-    set_lines(out, "    ", k.errors);
-  }
-  for (const auto& [name, set] : {std::pair<const char*, const ErrorSet*>{"forward", &r.forward},
-                                  std::pair<const char*, const ErrorSet*>{"reverse", &r.reverse}}) {
-    if (set->cross_track.rows == 0) continue;
-    out += std::string("  ") + name + " (" + std::to_string(set->cross_track.rows) + " rows)\n";
-    set_lines(out, "    ", *set);
-  }
-  for (const SectionFigures& s : r.sections) {
-    out += "  section " + std::to_string(s.id) + " (" + std::string(1, s.kind) + ", " +
-           std::to_string(s.errors.cross_track.rows) + " rows)\n";
-    set_lines(out, "    ", s.errors);
-  }
+  for (const KindFigures& k : r.kinds) out += group_line("kind " + std::string(1, k.kind), k.errors);
+  if (r.forward.cross_track.rows > 0) out += group_line("forward", r.forward);
+  if (r.reverse.cross_track.rows > 0) out += group_line("reverse", r.reverse);
+  for (const SectionFigures& s : r.sections)
+    out += group_line("section " + std::to_string(s.id) + " " + std::string(1, s.kind), s.errors);
 }
 
 void run_text(std::string& out, const RunFigures& run) {
