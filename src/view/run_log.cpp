@@ -15,7 +15,8 @@ namespace kerf::view {
 namespace {
 
 constexpr double kGridCell = 25.0;       // mm: a few segments per cell at the planner's 0.05 s rows
-constexpr double kSameDistance = 1.0;    // mm: nearer segments within this are "on the path" alike
+constexpr double kSameDistance = 1.0;    // mm: a retraced kerf lies this close to the cut it retraces
+constexpr double kSamePass = 2.0;        // s: feet closer in time than this are on one pass
 constexpr std::string_view kStopped = "# stopped ";  // the run log's last comment
 
 std::vector<std::string> split(const std::string& line) {
@@ -52,10 +53,15 @@ class PathGrid {
     if (feet.empty()) return std::nullopt;
     double best = HUGE_VAL;
     for (const Foot& f : feet) best = std::min(best, f.distance);
-    std::optional<Foot> pick;
+    // The pass: of the feet nearly as near as the nearest, the one closest in time to the hint.
+    const Foot* pass = nullptr;
     for (const Foot& f : feet)
-      if (f.distance <= best + kSameDistance && (!pick || std::abs(f.t - hint) < std::abs(pick->t - hint))) pick = f;
-    return pick;
+      if (f.distance <= best + kSameDistance && (!pass || std::abs(f.t - hint) < std::abs(pass->t - hint))) pass = &f;
+    // On that pass, the nearest foot (a pose off the path still reads its own time).
+    const Foot* pick = pass;
+    for (const Foot& f : feet)
+      if (std::abs(f.t - pass->t) <= kSamePass && f.distance < pick->distance) pick = &f;
+    return *pick;
   }
 
  private:
