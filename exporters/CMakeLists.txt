@@ -13,3 +13,10 @@ kerf_library(kerf_exporter_report
 kerf_library(kerf_exporter_gcode
   SOURCES gcode.cpp
   PUBLIC_DEPS kerf_planner kerf_format_trajectory)
+
+# The kerf diff plot (docs/diff.md): planned against logged paths, SVG, PDF and PNG drawn once
+# with Cairo in the plan report's look.
+kerf_library(kerf_exporter_diff
+  SOURCES diff_plot.cpp diff_chart.cpp
+  PUBLIC_DEPS kerf_diff
+  PRIVATE_DEPS PkgConfig::CAIRO kerf_format_atomic)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   kerf::cli::add_info_command(app, status);
   kerf::cli::add_check_command(app, status);
   kerf::cli::add_report_command(app, status);
+  kerf::cli::add_diff_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
