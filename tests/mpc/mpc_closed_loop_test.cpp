@@ -90,15 +90,44 @@ TEST(MpcClosedLoop, ConvergesOntoALineFrom5mmOff) {
 
 TEST(MpcClosedLoop, ConvergesOntoACircleOfRadius120From5mmOff) {
   constexpr double kRadius = 120.0;  // the paper's test circle
+  // The paper's robot cut this circle, so its blade turned tighter than 120 mm; the
+  // default 127 mm could not follow it at all. 90 mm leaves room to turn back after
+  // correcting outwards from inside (see the next test for a tighter margin).
+  MpcConfig config;
+  config.rmin = 90.0;
   const Path path = circle_path(kRadius);
   for (double offset : {5.0, -5.0}) {
     const Pose2 start{kRadius + offset, 0.0, 0.5 * std::numbers::pi};
-    const LoopStats s = run_loop(path, start, 10.0, [&](const Pose2& p) {
-      return std::hypot(p.x, p.y) - kRadius;
-    });
+    const LoopStats s = run_loop(
+        path, start, 10.0, [&](const Pose2& p) { return std::hypot(p.x, p.y) - kRadius; },
+        config);
     EXPECT_EQ(s.failed, 0);
     EXPECT_LT(s.worst_after_settle, kSettledMm) << "offset " << offset;
   }
+}
+
+TEST(MpcClosedLoop, ConvergesFromInsideACircleCloseToRmin) {
+  // Rmin 100 mm on a 120 mm circle: from 5 mm inside, the correction outwards overshoots,
+  // because turning back is capped at 1/Rmin and a 1 s horizon sees too little of it;
+  // it still settles, only later (about 5 s on the ideal model).
+  constexpr double kRadius = 120.0;
+  MpcConfig config;
+  config.rmin = 100.0;
+  const Pose2 start{kRadius - 5.0, 0.0, 0.5 * std::numbers::pi};
+  MpcController mpc(config);
+  Pose2 pose = start;
+  double late_worst = 0.0;
+  const Path path = circle_path(kRadius);
+  for (int i = 0; i < 240; ++i) {  // 12 s
+    const double t = i * config.step;
+    const auto ref = horizon(path, t, config.horizon, config.step);
+    const auto result = mpc.solve(pose, ref);
+    ASSERT_EQ(result.status, MpcStatus::Solved) << "t " << t;
+    expect_allowed(result.u[0], Motion::Forward, config, t);
+    pose = step_exact(pose, result.u[0], config.step);
+    if (t >= 8.0) late_worst = std::max(late_worst, std::abs(std::hypot(pose.x, pose.y) - kRadius));
+  }
+  EXPECT_LT(late_worst, kSettledMm);
 }
 
 TEST(MpcClosedLoop, TracksARetracedKerf) {

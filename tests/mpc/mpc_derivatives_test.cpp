@@ -1,6 +1,7 @@
 // The condensed cost's gradient and exact Hessian against central finite differences at
-// random points (random start, reference, feed-forward and inputs), and its rollout against
-// the RK4 closed form applied step by step.
+// random points (random start, reference, feed-forward, previous command, weights and
+// inputs, in wheel speeds and in the controller's blade coordinates), and its rollout
+// against the RK4 closed form applied step by step.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "executor/mpc/blade_coordinates.hpp"
 #include "executor/mpc/condensed_cost.hpp"
 
 namespace kerf::executor::mpc_detail {
@@ -23,6 +25,7 @@ struct RandomProblem {
   StateXyt start;
   std::vector<ReferenceStep> ref;
   std::vector<double> u;
+  WheelSpeeds previous;
 };
 
 RandomProblem make_problem(std::mt19937& rng, int n) {
@@ -37,6 +40,7 @@ RandomProblem make_problem(std::mt19937& rng, int n) {
     p.u.push_back(speed(rng));
     p.u.push_back(speed(rng));
   }
+  p.previous = {speed(rng), speed(rng)};
   return p;
 }
 
@@ -47,7 +51,15 @@ MpcWeights random_weights(std::mt19937& rng) {
   m.along_track = w(rng);
   m.heading = 1e3 * w(rng);
   m.input = 1e-3 * w(rng);
+  m.rate = 0.1 * w(rng);
   return m;
+}
+
+// Even trials in wheel speeds, odd ones in blade coordinates for a random Rmin.
+Eigen::Matrix2d random_map(std::mt19937& rng, int trial) {
+  if (trial % 2 == 0) return Eigen::Matrix2d::Identity();
+  std::uniform_real_distribution<double> rmin(60.0, 400.0);
+  return BladeCoordinates{258.0 / (2.0 * rmin(rng))}.to_wheels();
 }
 
 class Derivatives : public ::testing::TestWithParam<int> {};
@@ -57,8 +69,8 @@ TEST_P(Derivatives, GradientMatchesFiniteDifferences) {
   std::mt19937 rng(1234u + static_cast<unsigned>(n));
   for (int trial = 0; trial < 5; ++trial) {
     RandomProblem p = make_problem(rng, n);
-    CondensedCost cost(n, 0.05, 258.0, random_weights(rng));
-    cost.set_problem(p.start, p.ref);
+    CondensedCost cost(n, 0.05, 258.0, random_weights(rng), random_map(rng, trial));
+    cost.set_problem(p.start, p.ref, p.previous);
     std::vector<double> grad(p.u.size());
     cost.gradient(p.u.data(), grad.data());
     double scale = 0.0;
@@ -78,8 +90,8 @@ TEST_P(Derivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
   std::mt19937 rng(99u + static_cast<unsigned>(n));
   for (int trial = 0; trial < 5; ++trial) {
     RandomProblem p = make_problem(rng, n);
-    CondensedCost cost(n, 0.05, 258.0, random_weights(rng));
-    cost.set_problem(p.start, p.ref);
+    CondensedCost cost(n, 0.05, 258.0, random_weights(rng), random_map(rng, trial));
+    cost.set_problem(p.start, p.ref, p.previous);
     const int nv = cost.variables();
     std::vector<double> h(static_cast<std::size_t>(cost.hessian_entries()));
     std::vector<int> rows(h.size()), cols(h.size());
@@ -110,6 +122,36 @@ TEST_P(Derivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
 
 INSTANTIATE_TEST_SUITE_P(Horizons, Derivatives, ::testing::Values(1, 3, 20));
 
+TEST(BladeCoordinates, RoundTripAndLimits) {
+  const BladeCoordinates blade{258.0 / (2.0 * 127.0)};
+  const WheelSpeeds u{12.5, -3.0};
+  const Eigen::Vector2d ab = blade.from_wheels(u);
+  const WheelSpeeds back = blade.wheels(ab[0], ab[1]);
+  EXPECT_NEAR(back.left, u.left, 1e-12);
+  EXPECT_NEAR(back.right, u.right, 1e-12);
+  const Eigen::Vector2d mapped = blade.to_wheels() * ab;
+  EXPECT_NEAR(mapped[0], u.left, 1e-12);
+  EXPECT_NEAR(mapped[1], u.right, 1e-12);
+  // a = 0 is a left turn of radius Rmin, b = 0 a right one.
+  const WheelSpeeds left = blade.wheels(0.0, 40.0), right = blade.wheels(40.0, 0.0);
+  const auto radius = [](const WheelSpeeds& w) {
+    return 0.5 * (w.left + w.right) / ((w.right - w.left) / 258.0);
+  };
+  EXPECT_NEAR(radius(left), 127.0, 1e-9);
+  EXPECT_NEAR(radius(right), -127.0, 1e-9);
+  // Every corner of the box is within the wheel bounds, and one of them reaches it.
+  const double a = blade.box_limit(500.0);
+  double largest = 0.0;
+  for (double sa : {-a, 0.0, a}) {
+    for (double sb : {-a, 0.0, a}) {
+      if (sa * sb < 0.0) continue;  // mixed signs are not a motion the box allows
+      const WheelSpeeds w = blade.wheels(sa, sb);
+      largest = std::max({largest, std::abs(w.left), std::abs(w.right)});
+    }
+  }
+  EXPECT_NEAR(largest, 500.0, 1e-9);
+}
+
 TEST(CondensedCost, RolloutIsTheRk4StepRepeated) {
   std::mt19937 rng(7u);
   RandomProblem p = make_problem(rng, 10);
@@ -139,7 +181,9 @@ TEST(CondensedCost, ZeroAtAnExactlyTrackedReference) {
     u.push_back(l);
     u.push_back(r);
   }
-  CondensedCost cost(n, 0.05, 258.0, MpcWeights{});
+  MpcWeights weights;
+  weights.rate = 0.0;  // the inputs change from step to step
+  CondensedCost cost(n, 0.05, 258.0, weights);
   cost.set_problem(start, ref);
   EXPECT_NEAR(cost.value(u.data()), 0.0, 1e-18);
   u[3] += 1.0;

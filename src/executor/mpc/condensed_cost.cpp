@@ -7,25 +7,25 @@ namespace kerf::executor::mpc_detail {
 
 namespace {
 
-// (v, w) = M0 (l, r) per step, M0 = [[1/2, 1/2], [-1/d, 1/d]]. Replaces each pair of
-// columns (the v and w derivatives of step j) by the l and r derivatives: A <- A Mb.
-void columns_to_wheels(Eigen::MatrixXd& a, double d) {
-  for (Eigen::Index j = 0; j + 1 < a.cols(); j += 2) {
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      const double dv = a(i, j), dw = a(i, j + 1);
-      a(i, j) = 0.5 * dv - dw / d;
-      a(i, j + 1) = 0.5 * dv + dw / d;
+// (v, w) = K (a, b) per step. Replaces each pair of columns (the v and w derivatives of
+// step j) by the a and b derivatives: A <- A Kb, Kb the block diagonal of K.
+void columns_to_variables(Eigen::MatrixXd& m, const Eigen::Matrix2d& k) {
+  for (Eigen::Index j = 0; j + 1 < m.cols(); j += 2) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      const double dv = m(i, j), dw = m(i, j + 1);
+      m(i, j) = k(0, 0) * dv + k(1, 0) * dw;
+      m(i, j + 1) = k(0, 1) * dv + k(1, 1) * dw;
     }
   }
 }
 
-// The same on pairs of rows: A <- Mb^T A.
-void rows_to_wheels(Eigen::MatrixXd& a, double d) {
-  for (Eigen::Index i = 0; i + 1 < a.rows(); i += 2) {
-    for (Eigen::Index j = 0; j < a.cols(); ++j) {
-      const double dv = a(i, j), dw = a(i + 1, j);
-      a(i, j) = 0.5 * dv - dw / d;
-      a(i + 1, j) = 0.5 * dv + dw / d;
+// The same on pairs of rows: A <- Kb^T A.
+void rows_to_variables(Eigen::MatrixXd& m, const Eigen::Matrix2d& k) {
+  for (Eigen::Index i = 0; i + 1 < m.rows(); i += 2) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      const double dv = m(i, j), dw = m(i + 1, j);
+      m(i, j) = k(0, 0) * dv + k(1, 0) * dw;
+      m(i + 1, j) = k(0, 1) * dv + k(1, 1) * dw;
     }
   }
 }
@@ -33,12 +33,16 @@ void rows_to_wheels(Eigen::MatrixXd& a, double d) {
 }  // namespace
 
 CondensedCost::CondensedCost(int horizon, double step_s, double wheel_base_mm,
-                             const MpcWeights& weights)
+                             const MpcWeights& weights, const Eigen::Matrix2d& input_map)
     : horizon_(horizon),
       h_(step_s),
       d_(wheel_base_mm),
       weights_(weights),
+      input_map_(input_map),
+      z_map_((Eigen::Matrix2d() << 0.5, 0.5, -1.0 / wheel_base_mm, 1.0 / wheel_base_mm).finished() *
+             input_map),
       ref_(static_cast<std::size_t>(horizon)),
+      x_(2 * horizon),
       u_(2 * horizon),
       v_(horizon),
       w_(horizon),
@@ -46,12 +50,14 @@ CondensedCost::CondensedCost(int horizon, double step_s, double wheel_base_mm,
       terms_(static_cast<std::size_t>(horizon)),
       residual_(3 * horizon),
       jac_z_(3 * horizon, 2 * horizon),
-      jac_u_(3 * horizon, 2 * horizon),
+      jac_x_(3 * horizon, 2 * horizon),
       hess_z_(2 * horizon, 2 * horizon),
-      hess_u_(2 * horizon, 2 * horizon) {}
+      hess_x_(2 * horizon, 2 * horizon) {}
 
-void CondensedCost::set_problem(const StateXyt& start, std::span<const ReferenceStep> reference) {
+void CondensedCost::set_problem(const StateXyt& start, std::span<const ReferenceStep> reference,
+                                const WheelSpeeds& previous) {
   start_ = start;
+  previous_ = previous;
   std::copy(reference.begin(), reference.end(), ref_.begin());
   cached_ = false;
   hessian_cached_ = false;
@@ -68,10 +74,11 @@ void CondensedCost::hessian_structure(int* rows, int* cols) const {
   }
 }
 
-void CondensedCost::evaluate(const double* u) {
-  const Eigen::Map<const Eigen::VectorXd> uu(u, variables());
-  if (cached_ && uu == u_) return;
-  u_ = uu;
+void CondensedCost::evaluate(const double* x) {
+  const Eigen::Map<const Eigen::VectorXd> xx(x, variables());
+  if (cached_ && xx == x_) return;
+  x_ = xx;
+  for (int j = 0; j < horizon_; ++j) u_.segment<2>(2 * j) = input_map_ * x_.segment<2>(2 * j);
   rollout_and_residuals();
   residual_jacobian();
   cached_ = true;
@@ -127,8 +134,8 @@ void CondensedCost::residual_jacobian() {
       jac_z_(row + 2, 2 * j + 1) = sh * h_;
     }
   }
-  jac_u_ = jac_z_;
-  columns_to_wheels(jac_u_, d_);
+  jac_x_ = jac_z_;
+  columns_to_variables(jac_x_, z_map_);
 }
 
 // hess_z_ = sum over steps j of the Hessian of lambda_j . (x, y displacement of step j), where
@@ -177,47 +184,64 @@ void CondensedCost::rollout_hessian() {
     }
     theta_theta_suffix += t_tt;
   }
-  hess_u_ = hess_z_;
-  columns_to_wheels(hess_u_, d_);
-  rows_to_wheels(hess_u_, d_);
-  hess_u_.noalias() += 2.0 * jac_u_.transpose() * jac_u_;
-  hess_u_.diagonal().array() += 2.0 * weights_.input;
+  hess_x_ = hess_z_;
+  columns_to_variables(hess_x_, z_map_);
+  rows_to_variables(hess_x_, z_map_);
+  hess_x_.noalias() += 2.0 * jac_x_.transpose() * jac_x_;
+  const Eigen::Matrix2d input_block = 2.0 * weights_.input * input_map_.transpose() * input_map_;
+  for (int j = 0; j < horizon_; ++j) hess_x_.block<2, 2>(2 * j, 2 * j) += input_block;
+  const Eigen::Matrix2d rate_block = 2.0 * weights_.rate * input_map_.transpose() * input_map_;
+  for (int j = 0; j < horizon_; ++j) {
+    hess_x_.block<2, 2>(2 * j, 2 * j) += (j + 1 < horizon_ ? 2.0 : 1.0) * rate_block;
+    if (j > 0) {
+      hess_x_.block<2, 2>(2 * j, 2 * j - 2) -= rate_block;
+      hess_x_.block<2, 2>(2 * j - 2, 2 * j) -= rate_block;
+    }
+  }
   hessian_cached_ = true;
 }
 
-double CondensedCost::value(const double* u) {
-  evaluate(u);
-  double input = 0.0;
+double CondensedCost::value(const double* x) {
+  evaluate(x);
+  double input = 0.0, rate = 0.0;
+  Eigen::Vector2d before(previous_.left, previous_.right);
   for (int j = 0; j < horizon_; ++j) {
     const WheelSpeeds& ff = ref_[static_cast<std::size_t>(j)].ff;
     const double dl = u_[2 * j] - ff.left, dr = u_[2 * j + 1] - ff.right;
     input += dl * dl + dr * dr;
+    rate += (u_.segment<2>(2 * j) - before).squaredNorm();
+    before = u_.segment<2>(2 * j);
   }
-  return residual_.squaredNorm() + weights_.input * input;
+  return residual_.squaredNorm() + weights_.input * input + weights_.rate * rate;
 }
 
-void CondensedCost::gradient(const double* u, double* grad) {
-  evaluate(u);
+void CondensedCost::gradient(const double* x, double* grad) {
+  evaluate(x);
   Eigen::Map<Eigen::VectorXd> g(grad, variables());
-  g.noalias() = 2.0 * jac_u_.transpose() * residual_;
+  g.noalias() = 2.0 * jac_x_.transpose() * residual_;
   for (int j = 0; j < horizon_; ++j) {
     const WheelSpeeds& ff = ref_[static_cast<std::size_t>(j)].ff;
-    g[2 * j] += 2.0 * weights_.input * (u_[2 * j] - ff.left);
-    g[2 * j + 1] += 2.0 * weights_.input * (u_[2 * j + 1] - ff.right);
+    const Eigen::Vector2d du(u_[2 * j] - ff.left, u_[2 * j + 1] - ff.right);
+    g.segment<2>(2 * j) += 2.0 * weights_.input * input_map_.transpose() * du;
+    const Eigen::Vector2d before =
+        j == 0 ? Eigen::Vector2d(previous_.left, previous_.right) : u_.segment<2>(2 * j - 2);
+    Eigen::Vector2d drate = u_.segment<2>(2 * j) - before;
+    if (j + 1 < horizon_) drate -= u_.segment<2>(2 * j + 2) - u_.segment<2>(2 * j);
+    g.segment<2>(2 * j) += 2.0 * weights_.rate * input_map_.transpose() * drate;
   }
 }
 
-void CondensedCost::hessian(const double* u, double obj_factor, double* values) {
-  evaluate(u);
+void CondensedCost::hessian(const double* x, double obj_factor, double* values) {
+  evaluate(x);
   if (!hessian_cached_) rollout_hessian();
   int idx = 0;
   for (int i = 0; i < variables(); ++i) {
-    for (int j = 0; j <= i; ++j) values[idx++] = obj_factor * hess_u_(i, j);
+    for (int j = 0; j <= i; ++j) values[idx++] = obj_factor * hess_x_(i, j);
   }
 }
 
-std::vector<StateXyt> CondensedCost::rollout(const double* u) {
-  evaluate(u);
+std::vector<StateXyt> CondensedCost::rollout(const double* x) {
+  evaluate(x);
   return {state_.begin() + 1, state_.end()};
 }
 

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "executor/mpc/blade_coordinates.hpp"
 #include "executor/mpc/condensed_cost.hpp"
 #include "executor/mpc/ipopt_options.hpp"
 #include "executor/mpc/mpc_tnlp.hpp"
@@ -28,9 +29,9 @@ using mpc_detail::MpcTnlp;
 
 namespace {
 
-// An iterate Ipopt stopped on (iteration limit, tiny steps) is used when no bound or blade
-// constraint is violated by more than this (mm/s); project_wheels() then removes what is
-// left, far below the Open Interface's 1 mm/s command resolution.
+// An iterate Ipopt stopped on (iteration limit, tiny steps) is used when no bound is
+// violated by more than this (in blade coordinates, about mm/s); project_wheels() then
+// removes what is left, far below the Open Interface's 1 mm/s command resolution.
 constexpr double kAcceptViolation = 1e-3;
 
 void validate(const MpcConfig& c) {
@@ -88,8 +89,9 @@ bool usable(Ipopt::ApplicationReturnStatus s) {
 struct MpcController::Impl {
   explicit Impl(const MpcConfig& c)
       : config(c),
-        cost(c.horizon, c.step, c.wheel_base, c.weights),
-        tnlp(new MpcTnlp(cost, c.wheel_base, c.wheel_max, c.rmin)),
+        blade{c.wheel_base / (2.0 * c.rmin)},
+        cost(c.horizon, c.step, c.wheel_base, c.weights, blade.to_wheels()),
+        tnlp(new MpcTnlp(cost, blade.box_limit(c.wheel_max))),
         app(IpoptApplicationFactory()) {
     std::istringstream no_options_file;  // never read an ipopt.opt from the working directory
     mpc_detail::set_fixed_options(*app, c.max_iterations);
@@ -104,13 +106,14 @@ struct MpcController::Impl {
   void keep_solution();
 
   MpcConfig config;
+  mpc_detail::BladeCoordinates blade;
   CondensedCost cost;
   Ipopt::SmartPtr<MpcTnlp> tnlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   bool optimized_once = false;  // ReOptimizeTNLP needs one OptimizeTNLP first
   bool have_previous = false;   // prev_* hold the last usable solution
   std::vector<Motion> motions, prev_motions;
-  std::vector<double> prev_x, prev_zl, prev_zu, prev_lambda;
+  std::vector<double> prev_x, prev_zl, prev_zu;  // in blade coordinates
 };
 
 // The starting point: the previous solution shifted one step on where the step's motion is
@@ -119,24 +122,24 @@ struct MpcController::Impl {
 // Ipopt's warm_start_mult_bound_push lifts off the bound.
 void MpcController::Impl::warm_start(std::span<const ReferenceStep> reference) {
   const std::size_t n = reference.size();
-  std::vector<double> x(2 * n), zl(2 * n, 0.0), zu(2 * n, 0.0), lam(2 * n, 0.0);
-  const double c = config.wheel_base / (2.0 * config.rmin);
+  std::vector<double> x(2 * n), zl(2 * n, 0.0), zu(2 * n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const bool shift = have_previous && k + 1 < n && prev_motions[k + 1] == motions[k];
-    WheelSpeeds u = shift ? WheelSpeeds{prev_x[2 * k + 2], prev_x[2 * k + 3]} : reference[k].ff;
-    u = mpc_detail::project_wheels(u, motions[k], c, config.wheel_max);
-    x[2 * k] = u.left;
-    x[2 * k + 1] = u.right;
     if (shift) {
       for (std::size_t i = 0; i < 2; ++i) {
+        x[2 * k + i] = prev_x[2 * k + 2 + i];
         zl[2 * k + i] = prev_zl[2 * k + 2 + i];
         zu[2 * k + i] = prev_zu[2 * k + 2 + i];
-        lam[2 * k + i] = prev_lambda[2 * k + 2 + i];
       }
+    } else {
+      const WheelSpeeds u = mpc_detail::project_wheels(reference[k].ff, motions[k], blade.c,
+                                                       config.wheel_max);
+      const Eigen::Vector2d ab = blade.from_wheels(u);
+      x[2 * k] = ab[0];
+      x[2 * k + 1] = ab[1];
     }
   }
-  tnlp->set_start(x, have_previous ? &zl : nullptr, have_previous ? &zu : nullptr,
-                  have_previous ? &lam : nullptr);
+  tnlp->set_start(x, have_previous ? &zl : nullptr, have_previous ? &zu : nullptr);
   mpc_detail::set_warm_start_options(*app, have_previous, optimized_once);
 }
 
@@ -156,7 +159,6 @@ void MpcController::Impl::keep_solution() {
   prev_x = tnlp->solution();
   prev_zl = tnlp->z_l();
   prev_zu = tnlp->z_u();
-  prev_lambda = tnlp->lambda();
   prev_motions = motions;
   have_previous = true;
 }
@@ -167,7 +169,8 @@ MpcResult MpcController::Impl::solve(const Pose2& now, std::span<const Reference
   // Bring the heading onto the reference's branch: the model is invariant under whole turns.
   constexpr double kTurn = 2.0 * std::numbers::pi;
   const double turns = std::round((now.theta - reference[0].pose.theta) / kTurn);
-  cost.set_problem({now.x, now.y, now.theta - turns * kTurn}, reference);
+  const WheelSpeeds previous = have_previous ? blade.wheels(prev_x[0], prev_x[1]) : reference[0].ff;
+  cost.set_problem({now.x, now.y, now.theta - turns * kTurn}, reference, previous);
   motions.resize(reference.size());
   for (std::size_t k = 0; k < reference.size(); ++k) motions[k] = reference[k].motion;
   tnlp->set_motions(motions);
@@ -178,16 +181,16 @@ MpcResult MpcController::Impl::solve(const Pose2& now, std::span<const Reference
   const auto stats = app->Statistics();
   result.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
   const std::vector<double>& x = tnlp->solution();
-  bool ok = usable(status) && tnlp->max_violation() <= kAcceptViolation;
-  for (double xi : x) ok = ok && std::isfinite(xi);
+  // max_violation() is infinite if an entry is not finite.
+  const bool ok =
+      usable(status) && tnlp->finalized() && tnlp->max_violation() <= kAcceptViolation;
   if (ok) {
     keep_solution();
-    const double c = config.wheel_base / (2.0 * config.rmin);
     result.status = MpcStatus::Solved;
     result.u.resize(reference.size());
     for (std::size_t k = 0; k < reference.size(); ++k) {
-      result.u[k] = mpc_detail::project_wheels({x[2 * k], x[2 * k + 1]}, motions[k], c,
-                                               config.wheel_max);
+      result.u[k] = mpc_detail::project_wheels(blade.wheels(x[2 * k], x[2 * k + 1]), motions[k],
+                                               blade.c, config.wheel_max);
     }
   } else {
     have_previous = false;  // the next solve starts cold from the feed-forward

@@ -53,11 +53,19 @@ struct ReferenceStep {
   Motion motion = Motion::Forward;
 };
 
+// Per-step weights of the quadratic cost. The defaults were chosen in closed loop on the
+// ideal model at 26.6 mm/s with 1 mm (and 0.005 rad) pose noise: from 5 mm off a line or a
+// 120 mm circle the error is below 0.5 mm within about 3 s, and under the noise consecutive
+// commands differ by about 2 mm/s rms (docs/controller.md has the sweep).
 struct MpcWeights {
   double cross_track = 1.0;  // per mm^2 of deviation across the reference heading
-  double along_track = 0.1;  // per mm^2 of deviation along it
-  double heading = 1.0e3;    // per rad^2
-  double input = 1.0e-3;     // per (mm/s)^2 of deviation from the feed-forward
+  double along_track = 0.1;  // per mm^2 of deviation along it (cheap: the executor's
+                             // reference clock waits for a robot that falls behind)
+  double heading = 300.0;    // per rad^2
+  double input = 3.0e-3;     // per (mm/s)^2 of deviation from the feed-forward, per wheel
+  double rate = 0.1;         // per (mm/s)^2 of change from one step's command to the next,
+                             // per wheel (the first against the last command returned):
+                             // damps the response to pose noise
 };
 
 struct MpcConfig {
@@ -67,7 +75,10 @@ struct MpcConfig {
   double wheel_max = 500.0;   // mm/s, either wheel
   double rmin = 127.0;        // mm, the blade's minimum turning radius
   MpcWeights weights;
-  int max_iterations = 10;    // Ipopt iterations per solve; the best iterate is used after
+  int max_iterations = 4;     // Ipopt iterations per solve; the last (feasible) iterate is
+                              // used after: warm-started solves mostly need 1 or 2, and
+                              // capping at 4 bounds the solve time without changing the
+                              // tracking (docs/controller.md)
 };
 
 enum class MpcStatus { Solved, Failed };

@@ -1,17 +1,16 @@
-// The MPC as an Ipopt TNLP in condensed form: 2N variables (l0, r0, l1, r1, ... mm/s), the
-// objective of CondensedCost, and 2N linear constraints (two per step, the blade's curvature
-// and direction limits).
+// The MPC as an Ipopt TNLP in condensed form with bounds only: 2N variables (a_j, b_j) per
+// step (blade_coordinates.hpp), the objective of CondensedCost, no constraint functions.
 //
-// Per step j, with c = d / (2 Rmin) and sigma = +1 (Forward, Stopped) or -1 (Reverse):
-//   (r - l) - sigma c (r + l) <= 0   and   (l - r) - sigma c (r + l) <= 0,
-// that is |r - l| <= sigma c (r + l): |curvature| <= 1/Rmin, and v >= 0 (or <= 0 reversing).
-// Bounds: |l|, |r| <= wheel_max; on Stopped steps |l|, |r| <= kStoppedBound instead of exactly
-// zero, so that the problem's structure (which bounds are finite, no fixed variables) is the
-// same at every solve and Ipopt can keep its spaces between solves (warm_start_same_structure).
-// The controller sets Stopped steps' outputs to exactly zero afterwards.
+// Per step: Forward 0 <= a, b <= A; Reverse -A <= a, b <= 0, A = box_limit(wheel_max): that
+// is |curvature| <= 1/Rmin, v >= 0 (or <= 0) and |l|, |r| <= wheel_max. On Stopped steps
+// |a|, |b| <= kStoppedBound instead of exactly zero, so that the problem's structure (which
+// bounds are finite, no fixed variables) is the same at every solve and Ipopt can keep its
+// spaces between solves (warm_start_same_structure). The controller sets Stopped steps'
+// outputs to exactly zero afterwards.
 //
-// How to use it: construct with the cost (which it does not own); per solve call
-// set_steps() and set_start(), then let Ipopt optimise; read solution() and its multipliers.
+// How to use it: construct with the cost (which it does not own, and whose input map must be
+// BladeCoordinates::to_wheels()); per solve call set_motions() and set_start(), then let
+// Ipopt optimise; read solution() and its bound multipliers.
 // It does NOT build or configure the Ipopt application (MpcController does).
 #pragma once
 
@@ -24,28 +23,28 @@
 
 namespace kerf::executor::mpc_detail {
 
-// Stopped steps bound both wheels to +-this (mm/s): far below any command resolution (1 mm/s),
-// wide enough for an interior-point method to have an interior.
+// Stopped steps bound a and b to +-this: far below any command resolution (1 mm/s), wide
+// enough for an interior-point method to have an interior.
 inline constexpr double kStoppedBound = 1e-6;
 
 class MpcTnlp : public Ipopt::TNLP {
  public:
-  MpcTnlp(CondensedCost& cost, double wheel_base_mm, double wheel_max_mm_s, double rmin_mm);
+  // box_limit: the bound A on |a|, |b| (BladeCoordinates::box_limit).
+  MpcTnlp(CondensedCost& cost, double box_limit);
 
   // The motion of each step (N of them).
   void set_motions(const std::vector<Motion>& motions);
-  // The starting point (2N) and, when warm multipliers are available, z_L, z_U (2N each)
-  // and the constraint multipliers (2N).
+  // The starting point (2N) and, when warm multipliers are available, z_L and z_U (2N each).
   void set_start(const std::vector<double>& x, const std::vector<double>* z_l,
-                 const std::vector<double>* z_u, const std::vector<double>* lambda);
+                 const std::vector<double>* z_u);
 
   // After a solve: the final iterate and its multipliers.
   const std::vector<double>& solution() const { return x_; }
   const std::vector<double>& z_l() const { return z_l_; }
   const std::vector<double>& z_u() const { return z_u_; }
-  const std::vector<double>& lambda() const { return lambda_; }
-  Ipopt::SolverReturn solver_status() const { return status_; }
-  // Largest violation of a bound or constraint at the final iterate (mm/s).
+  // Whether Ipopt handed back an iterate since set_start().
+  bool finalized() const { return finalized_; }
+  // Largest violation of a bound at the final iterate (same units as a, b).
   double max_violation() const { return max_violation_; }
 
   // Ipopt::TNLP
@@ -76,17 +75,16 @@ class MpcTnlp : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  double sigma(int step) const;
+  void bounds(int step, double& lower, double& upper) const;
 
   CondensedCost& cost_;
-  double c_;          // d / (2 Rmin)
-  double wheel_max_;  // mm/s
-  int n_;             // 2N
+  double box_;  // A
+  int n_;       // 2N
   std::vector<Motion> motions_;
-  std::vector<double> start_x_, start_z_l_, start_z_u_, start_lambda_;
+  std::vector<double> start_x_, start_z_l_, start_z_u_;
   bool have_multipliers_ = false;
-  std::vector<double> x_, z_l_, z_u_, lambda_;
-  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  std::vector<double> x_, z_l_, z_u_;
+  bool finalized_ = false;
   double max_violation_ = 0.0;
 };
 
