@@ -4,6 +4,8 @@
 // legible.
 #include "exporters/report_draw.hpp"
 
+#include "exporters/palette.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,26 +20,24 @@ using geometry::Polyline;
 
 // ---- style: the paper's colours (Fig. 1, 3, 6) and page-unit sizes ----
 
-struct Rgb {
-  double r, g, b;
-};
-constexpr Rgb kBlack{0.0, 0.0, 0.0};
-constexpr Rgb kWhite{1.0, 1.0, 1.0};
-constexpr Rgb kOutside{0.05, 0.05, 0.05};
-constexpr Rgb kConvex{0.13, 0.63, 0.22};
-constexpr Rgb kInterior{0.93, 0.33, 0.63};
-constexpr Rgb kSawTooth{0.12, 0.42, 0.90};
-constexpr Rgb kLink{0.98, 0.80, 0.05};
-constexpr Rgb kLinkEdge{0.62, 0.48, 0.0};
-constexpr Rgb kReverse{0.84, 0.10, 0.12};
-constexpr Rgb kUnreachable{1.0, 0.55, 0.08};
-constexpr Rgb kUnreachableText{0.80, 0.30, 0.0};
-constexpr Rgb kRelief{0.85, 0.33, 0.0};
-constexpr Rgb kPilot{0.48, 0.16, 0.72};
-constexpr Rgb kClosure{0.45, 0.45, 0.45};
-constexpr Rgb kTarget{0.70, 0.70, 0.70};
-constexpr Rgb kGrey{0.40, 0.40, 0.40};
-constexpr Rgb kRule{0.80, 0.80, 0.80};
+using Rgb = palette::Rgb;  // exporters/palette.hpp: the viewer uses the same colours
+using palette::kBlack;
+using palette::kWhite;
+using palette::kOutside;
+using palette::kConvex;
+using palette::kInterior;
+using palette::kSawTooth;
+using palette::kLink;
+using palette::kLinkEdge;
+using palette::kReverse;
+using palette::kUnreachable;
+using palette::kUnreachableText;
+using palette::kRelief;
+using palette::kPilot;
+using palette::kClosure;
+using palette::kTarget;
+using palette::kGrey;
+using palette::kRule;
 
 constexpr double kMargin = 28.0;
 constexpr double kPanelWidth = 236.0;
@@ -58,15 +58,7 @@ constexpr double kMinStep = 0.3;  // drop page points closer than this: size fol
 
 const char* kFont = "DejaVu Sans";
 
-Rgb type_colour(char t) {
-  switch (t) {
-    case 'O': return kOutside;
-    case 'C': return kConvex;
-    case 'I': return kInterior;
-    case 'S': return kSawTooth;
-    default: return kLink;
-  }
-}
+using palette::type_colour;
 
 const char* type_name(char t) {
   switch (t) {

@@ -12,5 +12,6 @@ void add_plan_command(CLI::App& app, int& status);
 void add_check_command(CLI::App& app, int& status);
 void add_report_command(CLI::App& app, int& status);
 void add_diff_command(CLI::App& app, int& status);
+void add_view_command(CLI::App& app, int& status);
 
 }  // namespace kerf::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   kerf::cli::add_check_command(app, status);
   kerf::cli::add_report_command(app, status);
   kerf::cli::add_diff_command(app, status);
+  kerf::cli::add_view_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,6 +21,7 @@
 #include "formats/profile.hpp"
 #include "formats/readers.hpp"
 #include "formats/trajectory.hpp"
+#include "view/view.hpp"
 #include "planner/section_planner.hpp"
 #include "timing/timing.hpp"
 
@@ -39,7 +40,7 @@ struct PlanArgs {
   double dt = 0.05;
   std::string formats = "traj,gcode,json,svg,pdf";
   std::vector<exporters::ReportFormat> reports;  // parsed from `formats`
-  bool traj = true, gcode = true, json = true;
+  bool traj = true, gcode = true, json = true, html = false;
   int jobs = 1;
   bool quiet = false;
   ReaderArgs reader;
@@ -100,17 +101,20 @@ Outcome plan_one(const std::string& input, const PlanArgs& args, const formats::
     }
 
     const std::string stem = (fs::path(args.outdir) / fs::path(input).stem()).string();
+    std::string html;  // the viewer, from the same plan.json text the file gets
+    if (args.html) html = view::render_view(view::make_view_input(view::parse_view_plan(json, stem + ".plan.json"), traj, std::nullopt));
     // Everything is computed before the first file is written; each file is written whole
     // under a temporary name and renamed.
     if (args.traj) formats::write_trajectory(stem + ".traj.csv", traj);
     if (args.gcode) formats::write_file_atomically(stem + ".gcode", gcode);
     if (args.json) formats::write_file_atomically(stem + ".plan.json", json);
     if (!args.reports.empty()) exporters::write_reports(exporters::report_input(plan, traj, src), stem, args.reports);
+    if (args.html) formats::write_file_atomically(stem + ".html", html);
     std::string written;
-    for (const char* part : {"traj.csv", "gcode", "plan.json", "svg", "pdf", "png"}) {
+    for (const char* part : {"traj.csv", "gcode", "plan.json", "svg", "pdf", "png", "html"}) {
       const std::string p(part);
       const bool on = (p == "traj.csv" && args.traj) || (p == "gcode" && args.gcode) ||
-                      (p == "plan.json" && args.json) ||
+                      (p == "plan.json" && args.json) || (p == "html" && args.html) ||
                       std::any_of(args.reports.begin(), args.reports.end(),
                                   [&](exporters::ReportFormat f) { return p == exporters::extension(f); });
       if (on) written += (written.empty() ? "" : ",") + p;
@@ -202,7 +206,7 @@ void add_plan_command(CLI::App& app, int& status) {
                   "Radius of a drilled pilot hole, mm: its centre keeps this far from the part")
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--formats", args->formats,
-                 "Outputs, comma-separated: traj (S.traj.csv), gcode (S.gcode), json (S.plan.json), svg, pdf, png (report)")
+                 "Outputs, comma-separated: traj (S.traj.csv), gcode (S.gcode), json (S.plan.json), svg, pdf, png (report), html (S.html, the viewer)")
       ->capture_default_str();
   cmd->add_option("--tooth-pitch", args->tooth_pitch,
                  "Saw-tooth pitch of S sections, mm (default: the sample step, Rmin/50; 0: branch until "
@@ -217,12 +221,13 @@ void add_plan_command(CLI::App& app, int& status) {
     formats::ToolProfile tool;
     try {
       std::string reports;
-      args->traj = args->gcode = args->json = false;
+      args->traj = args->gcode = args->json = args->html = false;
       std::stringstream list(args->formats);
       for (std::string item; std::getline(list, item, ',');) {
         if (item == "traj") args->traj = true;
         else if (item == "gcode") args->gcode = true;
         else if (item == "json") args->json = true;
+        else if (item == "html") args->html = true;
         else reports += (reports.empty() ? "" : ",") + item;
       }
       args->reports = reports.empty() ? std::vector<exporters::ReportFormat>{}

@@ -26,3 +26,8 @@ if(OMPL_FOUND)
 else()
   message(STATUS "kerf: OMPL not found: kerf_bench runs without the OMPL reference")
 endif()
+# kerf view: the page for a 10^5-row trajectory (size and build time).
+if(TARGET kerf_view)
+  target_sources(kerf_bench PRIVATE view_bench.cpp)
+  target_link_libraries(kerf_bench PRIVATE kerf_view)
+endif()

@@ -449,9 +449,12 @@
   function elementOf(kind, i) {
     return svg.querySelector('[data-kind="' + kind + '"][data-index="' + i + '"]');
   }
-  function fillList(id, kind, items, label) {
+  function fillList(id, kind, items, label, order) {
     const ol = document.getElementById(id);
-    items.forEach(function (item, i) {
+    const shown = items.map(function (item, i) { return i; });
+    if (order) shown.sort(function (a, b) { return order(items[a]) - order(items[b]) || a - b; });
+    shown.forEach(function (i) {
+      const item = items[i];
       const li = document.createElement("li");
       li.setAttribute("data-kind", kind);
       li.setAttribute("data-index", i);
@@ -468,8 +471,8 @@
   function swatch(colour) { return '<span class="swatch" style="background:' + colour + '"></span>'; }
   function fillSide() {
     fillList("list-sections", "section", data.sections, function (s) {
-      return swatch(pal[s.type]) + (s.order >= 0 ? "#" + (s.order + 1) + " " : "&ndash; ") + TYPE_NAMES[s.type] + " " + s.id + ", " + lengthText(s.length);
-    });
+      return swatch(pal[s.type]) + (s.order >= 0 ? "#" + (s.order + 1) + " " : "not cut: ") + TYPE_NAMES[s.type] + " " + s.id + ", " + lengthText(s.length);
+    }, function (s) { return s.order >= 0 ? s.order : Infinity; }); // in cutting order, the uncut last
     fillList("list-links", "link", data.links, function (l) { return swatch(pal.L) + "link " + l.id + " " + l.kind + ", " + lengthText(l.length); });
     fillList("list-unreach", "unreachable", data.unreachable, function (u, i) { return swatch(pal.U) + "stretch " + (i + 1) + ", " + lengthText(u.length); });
     const legend = [["O", "Outside: follows the curve"], ["C", "Convex: straight cuts, turns in waste"],
@@ -504,7 +507,7 @@
     let state = p.dir > 0 ? "cutting forward" : p.dir < 0 ? "reversing" : "stopped";
     if (p.kind === "L" && p.dir !== 0) state = "linking";
     if (stop) state = (stop.reversal ? "dwell before reversing" : "stopped") + " (" + timeText(stop.t1 - stop.t0) + ")";
-    const sec = p.sec >= 0 ? "section " + p.sec + " " + TYPE_NAMES[p.kind] : "link";
+    const sec = p.sec >= 0 ? "section " + p.sec + " " + TYPE_NAMES[p.kind] : "link (section -1)";
     let text = "t " + time.toFixed(2) + " s\nspeed " + Math.abs(p.v).toFixed(1) + " mm/s\n" + sec + "\n" + state;
     if (run && run.t.length) {
       const i = runAt(time);

@@ -1,0 +1,54 @@
+// `kerf view S.plan.json [--run RUN.csv] [-o S.html]`: one self-contained HTML page to pan,
+// zoom, hover and play a plan, and to overlay a logged run (docs/report.md, "Viewer").
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "view/view.hpp"
+
+namespace kerf::cli {
+namespace {
+
+struct ViewArgs {
+  std::string plan;
+  std::string run;     // empty: no run overlay
+  std::string output;  // empty: S.html beside the plan
+};
+
+std::string html_beside(const std::string& plan_path) {
+  const std::string suffix = ".plan.json";
+  if (plan_path.size() > suffix.size() && plan_path.compare(plan_path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return plan_path.substr(0, plan_path.size() - suffix.size()) + ".html";
+  return std::filesystem::path(plan_path).replace_extension(".html").string();
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app, int& status) {
+  auto args = std::make_shared<ViewArgs>();
+  auto* cmd = app.add_subcommand("view", "Write an interactive HTML viewer of a plan (and of a logged run)");
+  cmd->add_option("plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--run", args->run, "A kerf-run log or a kerf-sim truth log to overlay")->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "The HTML file (default: S.html beside the plan)");
+  cmd->callback([args, &status] {
+    try {
+      const std::optional<std::string> run = args->run.empty() ? std::nullopt : std::optional<std::string>(args->run);
+      const view::ViewInput in = view::read_view_input(args->plan, run);
+      const std::string out = args->output.empty() ? html_beside(args->plan) : args->output;
+      view::write_view(in, out);
+      std::cout << args->plan << (run ? " + " + *run : std::string()) << " -> " << out << " (" << in.rows.size()
+                << " of " << in.trajectory_rows << " trajectory rows drawn)\n";
+      for (const std::string& w : in.warnings) std::cout << "  warning: " << w << "\n";
+      status = 0;
+    } catch (const std::exception& e) {
+      std::cerr << "kerf view: " << e.what() << "\n";
+      status = 1;
+    }
+  });
+}
+
+}  // namespace kerf::cli
