@@ -62,9 +62,9 @@ Eigen::Matrix2d random_map(std::mt19937& rng, int trial) {
   return BladeCoordinates{258.0 / (2.0 * rmin(rng))}.to_wheels();
 }
 
-class Derivatives : public ::testing::TestWithParam<int> {};
+class MpcDerivatives : public ::testing::TestWithParam<int> {};
 
-TEST_P(Derivatives, GradientMatchesFiniteDifferences) {
+TEST_P(MpcDerivatives, GradientMatchesFiniteDifferences) {
   const int n = GetParam();
   std::mt19937 rng(1234u + static_cast<unsigned>(n));
   for (int trial = 0; trial < 5; ++trial) {
@@ -85,7 +85,7 @@ TEST_P(Derivatives, GradientMatchesFiniteDifferences) {
   }
 }
 
-TEST_P(Derivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
+TEST_P(MpcDerivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
   const int n = GetParam();
   std::mt19937 rng(99u + static_cast<unsigned>(n));
   for (int trial = 0; trial < 5; ++trial) {
@@ -120,9 +120,9 @@ TEST_P(Derivatives, HessianMatchesFiniteDifferencesOfTheGradient) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Horizons, Derivatives, ::testing::Values(1, 3, 20));
+INSTANTIATE_TEST_SUITE_P(MpcHorizons, MpcDerivatives, ::testing::Values(1, 3, 20));
 
-TEST(BladeCoordinates, RoundTripAndLimits) {
+TEST(MpcBladeCoordinates, RoundTripAndLimits) {
   const BladeCoordinates blade{258.0 / (2.0 * 127.0)};
   const WheelSpeeds u{12.5, -3.0};
   const Eigen::Vector2d ab = blade.from_wheels(u);
@@ -152,7 +152,7 @@ TEST(BladeCoordinates, RoundTripAndLimits) {
   EXPECT_NEAR(largest, 500.0, 1e-9);
 }
 
-TEST(CondensedCost, RolloutIsTheRk4StepRepeated) {
+TEST(MpcCondensedCost, RolloutIsTheRk4StepRepeated) {
   std::mt19937 rng(7u);
   RandomProblem p = make_problem(rng, 10);
   CondensedCost cost(10, 0.05, 258.0, MpcWeights{});
@@ -167,7 +167,7 @@ TEST(CondensedCost, RolloutIsTheRk4StepRepeated) {
   }
 }
 
-TEST(CondensedCost, ZeroAtAnExactlyTrackedReference) {
+TEST(MpcCondensedCost, ZeroAtAnExactlyTrackedReference) {
   // A reference made by the model itself, with the feed-forward equal to the inputs.
   const int n = 8;
   std::vector<double> u;
