@@ -42,6 +42,7 @@ WHEEL_TRIES = 6  # wheel zooms towards a section too small to hover at the fitte
 WHEEL_DELTA = 400  # per try: the page zooms by exp(400 * 0.0015), about 1.8 times
 WINDOW = (1400, 900)
 SAMPLE_EXTS = (".svg", ".dxf", ".stl", ".3mf", ".obj", ".ply")
+SAMPLE_ARGS = {"sheet_inches.dxf": ["--layer", "CUT"]}  # as scripts/demo plans it: its NOTES layer is open
 TYPE_NAMES = {"O": "Outside", "C": "Convex", "I": "Interior", "S": "Saw-tooth"}
 
 
@@ -265,12 +266,13 @@ def check_slider(d, traj, fails, name):
     return worst
 
 
-def check_colours(d, plan, colours, fails, name):
-    d.execute_script("kerfView.fit(); kerfView.setTime(kerfView.duration)")
+def sample_section_colours(d, plan, indices, colours):
+    """For each section, (points showing its colour, points sampled) in a screenshot."""
     loops = plan["geometry"]["loops"]
     probes, owners = [], []
     fr = [(k + 0.5) / COLOUR_SAMPLES for k in range(COLOUR_SAMPLES)]
-    for i, s in enumerate(plan["sections"]):
+    for i in indices:
+        s = plan["sections"][i]
         pts = loop_points_at(loops[s["loop"]], s["s0"], s["s1"], s["length"], fr)
         scr = d.execute_script("return arguments[0].map(p => { const q = kerfView.toScreen(p[0], p[1]); return [q.x, q.y]; })", pts)
         on_screen = sum(math.dist(scr[k], scr[k + 1]) for k in range(len(scr) - 1)) if len(scr) > 1 else 0
@@ -280,40 +282,55 @@ def check_colours(d, plan, colours, fails, name):
             if 0 <= q[0] < WINDOW[0] and 0 <= q[1] < WINDOW[1]:
                 probes.append(q)
                 owners.append(i)
-    png = d.get_screenshot_as_base64()
-    rgb = screen_pixels(d, png, probes) if probes else []
-    if not fails.check(rgb is not None, "%s: the screenshot could not be decoded" % name):
-        return 0
-    hits, totals = {}, {}
-    for i, c in zip(owners, rgb):
+    rgb = screen_pixels(d, d.get_screenshot_as_base64(), probes) if probes else []
+    counts = {}
+    for i, c in zip(owners, rgb or []):
         want = colours[plan["sections"][i]["type"]]
-        totals[i] = totals.get(i, 0) + 1
-        if all(abs(a - b) <= COLOUR_TOLERANCE for a, b in zip(c, want)):
-            hits[i] = hits.get(i, 0) + 1
-    for i, n in totals.items():
+        hit, n = counts.get(i, (0, 0))
+        counts[i] = (hit + all(abs(a - b) <= COLOUR_TOLERANCE for a, b in zip(c, want)), n + 1)
+    return counts
+
+
+def check_colours(d, plan, colours, fails, name):
+    """Every section big enough to see shows its colour along its stretch: at the fitted zoom,
+    or, where marks at their fixed pixel size cover it there, once the side list has zoomed to it."""
+    d.execute_script("kerfView.fit(); kerfView.setTime(kerfView.duration)")
+    counts = sample_section_colours(d, plan, range(len(plan["sections"])), colours)
+    for i, (hit, n) in sorted(counts.items()):
+        if hit >= COLOUR_QUORUM * n:
+            continue
+        d.execute_script("document.querySelector('#list-sections li[data-index=\"' + arguments[0] + '\"]').click()", i)
+        hit, n = sample_section_colours(d, plan, [i], colours).get(i, (hit, n))
         s = plan["sections"][i]
-        fails.check(hits.get(i, 0) >= COLOUR_QUORUM * n,
-                    "%s: section %d (%s) shows its colour %s at %d of %d points" %
-                    (name, s["id"], s["type"], colours[s["type"]], hits.get(i, 0), n))
-    return len(totals)
+        fails.check(hit >= COLOUR_QUORUM * n, "%s: section %d (%s) shows its colour %s at %d of %d points, zoomed to it" %
+                    (name, s["id"], s["type"], colours[s["type"]], hit, n))
+        d.execute_script("kerfView.fit()")
+    return len(counts)
 
 
 # ---------- making the pages ----------
 
-def plan_samples(kerf, samples_dir, out):
-    inputs = sorted(os.path.join(samples_dir, f) for f in os.listdir(samples_dir) if f.endswith(SAMPLE_EXTS))
-    stems, pages = set(), []
-    for path in inputs:  # one file per stem: cardioid.svg and cardioid.dxf would share out/cardioid.*
-        stem = os.path.splitext(os.path.basename(path))[0]
-        if stem in stems:
-            continue
-        stems.add(stem)
-        pages.append((stem, path))
-    r = subprocess.run([kerf, "plan", "-q", "-j", "2", "--formats", "traj,json,html", "-o", out] + [p for _, p in pages],
-                       capture_output=True, text=True)
-    if r.returncode not in (0, 1, 3):
-        raise RuntimeError("kerf plan failed: " + r.stderr)
-    return [s for s, _ in pages if os.path.exists(os.path.join(out, s + ".html"))], r
+def plan_samples(kerf, samples_dir, out, fails):
+    """Plans every sample into out/ (a second file with the same stem, e.g. cardioid.dxf
+    beside cardioid.svg, into out/2/); returns the (folder, stem) of each page."""
+    inputs = sorted(f for f in os.listdir(samples_dir) if f.endswith(SAMPLE_EXTS))
+    groups = {}  # (folder, extra args) -> files
+    seen = set()
+    for f in inputs:
+        stem = os.path.splitext(f)[0]
+        folder = out if stem not in seen else os.path.join(out, "2")
+        seen.add(stem)
+        groups.setdefault((folder, tuple(SAMPLE_ARGS.get(f, ()))), []).append(f)
+    pages = []
+    for (folder, extra), files in sorted(groups.items()):
+        r = subprocess.run([kerf, "plan", "-q", "-j", "2", "--formats", "traj,json,html", "-o", folder, *extra] +
+                           [os.path.join(samples_dir, f) for f in files], capture_output=True, text=True)
+        fails.check(r.returncode in (0, 3), "kerf plan %s: status %d: %s" % (" ".join(files), r.returncode, r.stderr[-400:]))
+        for f in files:
+            stem = os.path.splitext(f)[0]
+            fails.check(os.path.exists(os.path.join(folder, stem + ".html")), "kerf plan wrote no %s.html for %s" % (stem, f))
+            pages.append((folder, stem, f))
+    return pages
 
 
 def write_run_log(traj_path, log_path):
@@ -328,27 +345,29 @@ def write_run_log(traj_path, log_path):
             f.write("%.3f,%.3f,%.3f,0,%.3f,%.3f,0,0,0,0,0,%.3f,1.0,ok,%.3f,0,O\n" % (1.1 * t[i], x[i], y[i], x[i], y[i] + off, off, t[i]))
 
 
-def check_page(d, out, stem, colours, fails, expect_run=False):
+def check_page(d, out, stem, colours, fails, expect_run=False, label=None):
     html = os.path.join(out, stem + ".html")
+    name = label or stem
     plan = json.load(open(os.path.join(out, stem.replace(".view", "") + ".plan.json")))
     traj = read_trajectory(os.path.join(out, stem.replace(".view", "") + ".traj.csv"))
     t0 = time.time()
-    if not fails.check(open_page(d, html), "%s: the page never became ready" % stem):
-        check_console(d, fails, stem)
+    if not fails.check(open_page(d, html), "%s: the page never became ready" % name):
+        check_console(d, fails, name)
         return
     load = time.time() - t0
-    check_console(d, fails, stem)
-    check_elements(d, plan, fails, stem)
-    check_hover(d, plan, fails, stem)
-    worst = check_slider(d, traj, fails, stem)
-    n = check_colours(d, plan, colours, fails, stem)
+    check_console(d, fails, name)
+    check_elements(d, plan, fails, name)
+    check_hover(d, plan, fails, name)
+    worst = check_slider(d, traj, fails, name)
     if expect_run:
         segs = d.execute_script("return document.querySelectorAll('#map .runseg').length")
         worst_items = d.execute_script("return document.querySelectorAll('#worst li').length")
-        fails.check(segs > 1 and worst_items >= 1, "%s: the run overlay has %d segments, %d worst spots" % (stem, segs, worst_items))
-    check_console(d, fails, stem)
-    print("  %-18s %6.2f s load, %7d bytes, %d sections (%d colour-checked), %d links, blade error <= %.3f mm" %
-          (stem, load, os.path.getsize(html), len(plan["sections"]), n, len(plan["links"]), worst), flush=True)
+        fails.check(segs > 1 and worst_items >= 1, "%s: the run overlay has %d segments, %d worst spots" % (name, segs, worst_items))
+        d.find_element("id", "show-run").click()  # the run hides the bands it follows
+    n = check_colours(d, plan, colours, fails, name)
+    check_console(d, fails, name)
+    print("  %-22s %6.2f s load, %7d bytes, %d sections (%d colour-checked), %d links, blade error <= %.3f mm" %
+          (name, load, os.path.getsize(html), len(plan["sections"]), n, len(plan["links"]), worst), flush=True)
 
 
 def bench(d, kerf, samples_dir, out):
@@ -390,11 +409,11 @@ def main():
             return screenshot(d, a, out)
         fails = Failures()
         colours = palette_colours(a.source)
-        stems, r = plan_samples(a.kerf, samples, out)
-        print("browser_test: %d sample pages in %s" % (len(stems), out), flush=True)
-        fails.check(len(stems) >= 10, "only %d sample pages were written: %s" % (len(stems), r.stderr[-500:]))
-        for stem in stems:
-            check_page(d, out, stem, colours, fails)
+        pages = plan_samples(a.kerf, samples, out, fails)
+        print("browser_test: %d sample pages in %s" % (len(pages), out), flush=True)
+        for folder, stem, f in pages:
+            if os.path.exists(os.path.join(folder, stem + ".html")):
+                check_page(d, folder, stem, colours, fails, label=f)
         # `kerf view` itself, with a run overlaid.
         write_run_log(os.path.join(out, "cardioid.traj.csv"), os.path.join(out, "run.log.csv"))
         v = subprocess.run([a.kerf, "view", os.path.join(out, "cardioid.plan.json"), "--run", os.path.join(out, "run.log.csv"),

@@ -247,9 +247,14 @@
     let ramp = "";
     for (let k = 0; k < ERROR_BINS; k++) ramp += '<span style="background:' + errorColour(k) + '"></span>';
     box.innerHTML = "<div>" + run.kind + ": |cross-track| mm</div><div class=ramp>" + ramp + "</div><div class=ends><span>0</span><span>" +
-      (top / 2).toFixed(1) + "</span><span>" + top.toFixed(1) + "</span></div>";
+      (top / 2).toFixed(1) + "</span><span>" + top.toFixed(1) + "</span></div>" +
+      '<label><input type="checkbox" id="show-run" checked> show the run</label>';
     robotMark = bladeMark("#0a7", "robot");
     refMark = bladeMark("#555", "reference");
+    document.getElementById("show-run").addEventListener("change", function (e) {
+      const show = e.target.checked ? "" : "none";
+      for (const g of [layers.run, robotMark.el, refMark.el]) g.style.display = show;
+    });
     const list = document.getElementById("worst");
     document.getElementById("worst-box").hidden = false;
     run.worst.forEach(function (w) {
