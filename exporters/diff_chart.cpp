@@ -163,10 +163,10 @@ void draw_marks(cairo_t* cr, const Axes& a, const Chart& chart) {
     const Pt p = a.page(m.at);
     cairo_new_sub_path(cr);
     cairo_arc(cr, p.x, p.y, 2.2, 0.0, 2 * M_PI);
-    colour(cr, kRed);
+    colour(cr, kSpot);
     cairo_fill(cr);
     font(cr, kTickSize, true);
-    label(cr, p.x + 3.0, p.y - 3.0, m.text, kRed);
+    label(cr, p.x + 3.0, p.y - 3.0, m.text, kSpot);
   }
 }
 

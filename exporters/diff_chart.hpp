@@ -31,6 +31,7 @@ inline constexpr Rgb kYellow{0.98, 0.75, 0.05};
 inline constexpr Rgb kRed{0.84, 0.10, 0.12};
 inline constexpr Rgb kPurple{0.48, 0.16, 0.72};
 inline constexpr Rgb kPink{0.93, 0.33, 0.63};
+inline constexpr Rgb kSpot{0.62, 0.0, 0.52};  // worst spots: apart from every colour of the error ramp
 
 struct Rect {
   double x, y, w, h;

@@ -176,30 +176,30 @@ void draw_worst(cairo_t* cr, const DiffPlotInput& in, const Xform& t) {
   for (size_t i = 0; i < in.result.worst.size(); ++i) {
     const diff::WorstSpot& w = in.result.worst[i];
     const Pt p = t(w.x, w.y), q = t(w.px, w.py);
-    stroke(cr, {p, q}, kRed, 0.8);
+    stroke(cr, {p, q}, kSpot, 0.8);
     double ux = p.x - centre.x, uy = p.y - centre.y;
     const double n = std::hypot(ux, uy);
     ux = n > 1e-9 ? ux / n : 0.0;
     uy = n > 1e-9 ? uy / n : -1.0;
     const Pt d{p.x + kSpotLead * ux, p.y + kSpotLead * uy};
-    stroke(cr, {p, {d.x - kSpotRing * ux, d.y - kSpotRing * uy}}, kRed, 0.6);
+    stroke(cr, {p, {d.x - kSpotRing * ux, d.y - kSpotRing * uy}}, kSpot, 0.6);
     cairo_new_sub_path(cr);
     cairo_arc(cr, d.x, d.y, kSpotRing, 0.0, 2 * M_PI);
     colour(cr, kWhite);
     cairo_fill_preserve(cr);
-    colour(cr, kRed);
+    colour(cr, kSpot);
     cairo_set_line_width(cr, 1.2);
     cairo_stroke(cr);
     font(cr, 7.0, true);
-    text(cr, d.x, d.y + 2.5, std::to_string(i + 1), kRed, Align::Centre);
+    text(cr, d.x, d.y + 2.5, std::to_string(i + 1), kSpot, Align::Centre);
     // The size beside a disc above or below its spot, under one left or right of it, so it
     // stays inside the map.
     font(cr, 6.5);
     const std::string size = fmt("%.1f mm", std::abs(w.cross_track));
     if (std::abs(ux) > std::abs(uy))
-      label(cr, d.x, d.y + kSpotRing + 8.0, size, kRed, Align::Centre);
+      label(cr, d.x, d.y + kSpotRing + 8.0, size, kSpot, Align::Centre);
     else
-      label(cr, d.x + kSpotRing + 2.5, d.y + 2.3, size, kRed);
+      label(cr, d.x + kSpotRing + 2.5, d.y + 2.3, size, kSpot);
   }
 }
 
@@ -289,7 +289,7 @@ double figures_block(cairo_t* cr, const DiffPlotInput& in) {
               std::to_string(i + 1) + "   " + fmt("%+.2f mm", w.cross_track) + " at " + fmt("%.1f s", w.t) +
                   ", " + (w.section >= 0 ? "section " + std::to_string(w.section) : std::string("link")) + " (" + w.kind +
                   ", " + direction_name(w.dir) + ")",
-              kRed);
+              kSpot);
   }
   return lines.bottom();
 }
@@ -448,6 +448,8 @@ PlotColour diff_error_colour(double mm, double scale_mm) {
   return {static_cast<int>(std::lround(255 * c.r)), static_cast<int>(std::lround(255 * c.g)),
           static_cast<int>(std::lround(255 * c.b))};
 }
+
+PlotArea diff_map_area() { return {kMap.x, kMap.y, kMap.w, kMap.h}; }
 
 double diff_error_scale(double peak_mm) {
   constexpr double kSmallestScaleMm = 0.01;  // below the logs' printed resolution

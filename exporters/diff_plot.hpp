@@ -47,6 +47,12 @@ PlotColour diff_error_colour(double mm, double scale_mm);
 // The scale's end for a peak error: the next 1, 2 or 5 x 10^k mm at or above it.
 double diff_error_scale(double peak_mm);
 
+// Where the paths are drawn on the page (pt, y down), for tests that look at the pixels.
+struct PlotArea {
+  double x = 0.0, y = 0.0, w = 0.0, h = 0.0;
+};
+PlotArea diff_map_area();
+
 // PNG pixels per pt, as the plan report's.
 inline constexpr double kDiffPngPixelsPerPoint = 2.0;
 

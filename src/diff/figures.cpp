@@ -194,25 +194,25 @@ double separation(const PlanPath& plan) {
   return std::max(kWorstMinSeparationMm, kWorstSeparationFraction * std::hypot(xmax - xmin, ymax - ymin));
 }
 
+// Greedy: the largest |cross-track| not near a spot already taken, n times over. n scans of
+// the rows cost less than sorting a long run's rows, and n is small.
 std::vector<WorstSpot> worst_spots(const PlanPath& plan, const Log& log, const std::vector<Match>& matches, size_t n) {
-  std::vector<size_t> order(matches.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return std::abs(matches[a].cross_track) > std::abs(matches[b].cross_track);
-  });
   const double sep = separation(plan);
   std::vector<WorstSpot> out;
-  for (const size_t i : order) {
-    if (out.size() >= n) break;
-    const Match& m = matches[i];
-    const LogRow& row = log.rows[m.log_row];
-    if (m.cross_track == 0.0) break;
-    const bool near = std::any_of(out.begin(), out.end(), [&](const WorstSpot& w) {
-      return std::hypot(w.x - row.x, w.y - row.y) < sep;
-    });
-    if (near) continue;
-    out.push_back({i, row.t, m.plan_t, row.x, row.y, m.px, m.py, m.cross_track, plan.section(m.segment),
-                   plan.kind(m.segment), plan.dir(m.segment)});
+  while (out.size() < n) {
+    const Match* best = nullptr;
+    for (const Match& m : matches) {
+      if (best && std::abs(m.cross_track) <= std::abs(best->cross_track)) continue;
+      const LogRow& row = log.rows[m.log_row];
+      const bool near = std::any_of(out.begin(), out.end(), [&](const WorstSpot& w) {
+        return std::hypot(w.x - row.x, w.y - row.y) < sep;
+      });
+      if (!near) best = &m;
+    }
+    if (!best || best->cross_track == 0.0) break;
+    const LogRow& row = log.rows[best->log_row];
+    out.push_back({static_cast<size_t>(best - matches.data()), row.t, best->plan_t, row.x, row.y, best->px, best->py,
+                   best->cross_track, plan.section(best->segment), plan.kind(best->segment), plan.dir(best->segment)});
   }
   return out;
 }

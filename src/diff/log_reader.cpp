@@ -1,7 +1,9 @@
 // Reads kerf-run run logs and kerf-sim truth logs (docs/executor.md), line by line so a
 // 14-hour log is never held as text, with one error per problem (file, line, reason).
 #include <charconv>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -51,24 +53,54 @@ bool parse_number(std::string_view s, double& v) {
   return r.ec == std::errc() && r.ptr == end;
 }
 
-// Lines with their numbers; knows whether the line just read had its end of line.
+// Lines with their numbers, read in large blocks (a 14-hour log is 10^6 lines); knows
+// whether the line just read had its end of line.
 class LineSource {
  public:
   explicit LineSource(const std::string& path) : in_(path, std::ios::binary) {
     if (!in_) throw formats::InputError(path, "", "cannot open the log");
+    in_.seekg(0, std::ios::end);
+    size_ = static_cast<size_t>(std::max<std::streamoff>(0, in_.tellg()));
+    in_.seekg(0, std::ios::beg);
   }
+  size_t size() const { return size_; }  // bytes in the file
   bool next(std::string& line) {
-    if (!std::getline(in_, line)) return false;
-    ++number_;
-    whole_ = !in_.eof();  // getline stopped at the end of the file, not at a '\n'
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
+    line.clear();
+    while (true) {
+      const char* begin = buffer_.data() + pos_;
+      const char* nl = static_cast<const char*>(std::memchr(begin, '\n', end_ - pos_));
+      if (nl) {
+        line.append(begin, static_cast<size_t>(nl - begin));
+        pos_ = static_cast<size_t>(nl - buffer_.data()) + 1;
+        return finish(line, true);
+      }
+      line.append(begin, end_ - pos_);
+      pos_ = end_ = 0;
+      if (!refill()) return line.empty() ? false : finish(line, false);
+    }
   }
   size_t number() const { return number_; }
   bool whole() const { return whole_; }
 
  private:
+  static constexpr size_t kBlock = size_t{1} << 20;  // 1 MiB reads
+
+  bool refill() {
+    buffer_.resize(kBlock);
+    in_.read(buffer_.data(), static_cast<std::streamsize>(kBlock));
+    end_ = static_cast<size_t>(in_.gcount());
+    return end_ > 0;
+  }
+  bool finish(std::string& line, bool whole) {
+    ++number_;
+    whole_ = whole;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  }
+
   std::ifstream in_;
+  std::vector<char> buffer_ = std::vector<char>(1);
+  size_t pos_ = 0, end_ = 0, size_ = 0;
   size_t number_ = 0;
   bool whole_ = true;
 };
@@ -209,6 +241,8 @@ class Reader {
   }
 
   void read_rows() {
+    constexpr size_t kShortestRow = 40;  // bytes: a guess that errs towards reserving too much
+    log_.rows.reserve(source_.size() / kShortestRow + 1);
     std::string line;
     double last_t = -std::numeric_limits<double>::infinity();
     while (source_.next(line)) {

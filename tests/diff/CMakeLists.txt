@@ -1,3 +1,13 @@
 # kerf diff (docs/diff.md): figures on synthetic logs with known answers, the log reader.
 kerf_test(kerf_diff_test SOURCES diff_test.cpp log_reader_test.cpp
   DEPS kerf_diff kerf_format_trajectory)
+
+# The real `kerf` binary, run as a process.
+kerf_test(kerf_diff_cli_test SOURCES diff_cli_test.cpp
+  DEPS kerf_format_trajectory nlohmann_json::nlohmann_json)
+target_compile_definitions(kerf_diff_cli_test PRIVATE KERF_EXE="$<TARGET_FILE:kerf>")
+add_dependencies(kerf_diff_cli_test kerf)
+
+# The plot's pixels and files.
+kerf_test(kerf_diff_plot_test SOURCES diff_plot_test.cpp
+  DEPS kerf_exporter_diff kerf_diff PkgConfig::CAIRO)

@@ -217,7 +217,7 @@ TEST(DiffKnownAnswers, RobotThatStopsHalfwayCoversHalfThePlan) {
   EXPECT_FALSE(r.time.arrived);
 }
 
-// Section 0 (O) tracked 1 mm left, a link, section 1 (I) tracked 3 mm right.
+// Section 0 (O) tracked 1 mm left, a link on it, section 1 (I) from 2 to 3 mm right.
 TEST(DiffFigures, PerSectionAndPerKind) {
   Trajectory a = td::plan_along([](double u) { return td::Pose{u, 0.0, 0.0}; }, 0.0, 300.0, kFeed, kPlanDt, 'O', 0);
   const Trajectory link =
@@ -235,7 +235,8 @@ TEST(DiffFigures, PerSectionAndPerKind) {
     }
   }
   std::vector<td::SynthRow> rows = follow(plan);
-  for (td::SynthRow& s : rows) s.pose.y = s.pose.x < 300.0 ? 1.0 : s.pose.x < 400.0 ? 0.0 : -3.0;
+  for (td::SynthRow& s : rows)
+    s.pose.y = s.pose.x < 300.0 ? 1.0 : s.pose.x < 400.0 ? 0.0 : -2.0 - (s.pose.x - 400.0) / 300.0;
   const DiffResult r = run_diff(plan, log_of(rows));
   ASSERT_EQ(r.sections.size(), 2u);
   EXPECT_EQ(r.sections[0].id, 0);
@@ -244,7 +245,7 @@ TEST(DiffFigures, PerSectionAndPerKind) {
   EXPECT_NEAR(r.sections[0].errors.cross_track.mean, 1.0, kKnownMm);
   EXPECT_EQ(r.sections[1].kind, 'I');
   EXPECT_NEAR(r.sections[1].errors.cross_track.max, 3.0, kKnownMm);
-  EXPECT_NEAR(r.sections[1].errors.cross_track.mean, -3.0, kKnownMm);
+  EXPECT_NEAR(r.sections[1].errors.cross_track.mean, -2.5, kKnownMm);
   ASSERT_EQ(r.kinds.size(), 3u);  // O, I, L in that order
   EXPECT_EQ(r.kinds[0].kind, 'O');
   EXPECT_EQ(r.kinds[1].kind, 'I');
