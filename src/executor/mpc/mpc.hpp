@@ -75,9 +75,9 @@ struct MpcConfig {
   double wheel_max = 500.0;   // mm/s, either wheel
   double rmin = 127.0;        // mm, the blade's minimum turning radius
   MpcWeights weights;
-  int max_iterations = 4;     // Ipopt iterations per solve; the last (feasible) iterate is
+  int max_iterations = 3;     // Ipopt iterations per solve; the last (feasible) iterate is
                               // used after: warm-started solves mostly need 1 or 2, and
-                              // capping at 4 bounds the solve time without changing the
+                              // capping at 3 bounds the solve time without changing the
                               // tracking (docs/controller.md)
 };
 
