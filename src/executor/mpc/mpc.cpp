@@ -1,9 +1,14 @@
 // MpcController: validates the input, builds the warm start, runs Ipopt on MpcTnlp and maps
 // its outcome onto MpcResult.
 //
-// Formulation: condensed (single shooting), 2N variables and 2N linear constraints, the
-// exact dense Hessian of CondensedCost. See docs/controller.md for why (measured against the
-// multiple-shooting form) and for the figures.
+// Formulation: condensed (single shooting). The 2N variables are each step's wheel speeds in
+// blade coordinates (blade_coordinates.hpp), where the blade's limits are plain bounds, so
+// the NLP has no constraint functions; the objective's exact dense Hessian comes from
+// CondensedCost. Why condensed: measured in the same closed loop with the same options, a
+// multiple-shooting form (5N variables, 3N dynamics equalities, sparse Hessian) took more
+// Ipopt iterations from the same warm start (2.75 against 2.07 at N = 20) and about 1.6 times
+// the solve time, which Ipopt 3.11's per-iteration bookkeeping, not arithmetic, dominates.
+// docs/controller.md has the figures.
 #include "executor/mpc/mpc.hpp"
 
 #include <IpIpoptApplication.hpp>
