@@ -260,7 +260,8 @@ void run_lines(Lines& lines, const diff::RunFigures& run) {
       statuses += std::string(statuses.empty() ? "" : ", ") + diff::status_name(static_cast<diff::RunStatus>(i)) + " " +
                   std::to_string(run.statuses[i]);
   lines.add("Statuses", statuses);
-  for (const auto& s : run.stops) lines.add("Stopped", s.reason + (s.message.empty() ? "" : ": " + s.message), kRed);
+  for (const auto& s : run.stops)
+    lines.add("Stopped", s.reason + (s.message.empty() ? "" : ": " + s.message), s.reason == "done" ? kBlack : kRed);
   if (run.solves > 0)
     lines.add("Solve time", "p50 " + fmt("%.2f", run.solve_p50_ms) + " ms   p99 " + fmt("%.2f", run.solve_p99_ms) +
                                 " ms   (" + std::to_string(run.solves) + " solves)");
@@ -294,23 +295,26 @@ double figures_block(cairo_t* cr, const DiffPlotInput& in) {
   return lines.bottom();
 }
 
+// Cross-track error against time; for a plan that is one circle, the radial error instead
+// (the paper's figure 5A). The worst spots are marked where they are in time.
 Chart error_chart(const DiffPlotInput& in) {
+  const auto& radial = in.result.radial;
   // Built whole: assigning short literals member by member trips GCC 12's -Wrestrict.
-  Chart c{"Cross-track error against time (mm, left of the plan +)", "time (s)", {}, {}, true, ""};
-  Series ct{{}, kGrey, 0.7, false, "cross-track"};
-  for (const auto& m : in.result.matches) ct.points.push_back({in.log.rows[m.log_row].t, m.cross_track});
-  c.series.push_back(std::move(ct));
-  if (in.result.radial) {
-    Series rad{{}, kPurple, 0.7, false, "radial (outside +)"};
-    const auto& circle = in.result.radial->circle;
-    for (const auto& m : in.result.matches) {
-      const auto& row = in.log.rows[m.log_row];
-      rad.points.push_back({row.t, std::hypot(row.x - circle.cx, row.y - circle.cy) - circle.radius});
-    }
-    c.series.push_back(std::move(rad));
+  Chart c{radial ? "Radial error against time (mm, outside the circle +)"
+                 : "Cross-track error against time (mm, left of the plan +)",
+          "time (s)", {}, {}, true, ""};
+  const auto error_of = [&](const diff::Match& m) {
+    if (!radial) return m.cross_track;
+    const auto& row = in.log.rows[m.log_row];
+    return std::hypot(row.x - radial->circle.cx, row.y - radial->circle.cy) - radial->circle.radius;
+  };
+  Series e{{}, radial ? kPurple : kGrey, 0.7, false, ""};
+  for (const auto& m : in.result.matches) e.points.push_back({in.log.rows[m.log_row].t, error_of(m)});
+  c.series.push_back(std::move(e));
+  for (size_t i = 0; i < in.result.worst.size(); ++i) {
+    const diff::WorstSpot& w = in.result.worst[i];
+    c.marks.push_back({{w.t, error_of(in.result.matches[w.match])}, std::to_string(i + 1)});
   }
-  for (size_t i = 0; i < in.result.worst.size(); ++i)
-    c.marks.push_back({{in.result.worst[i].t, in.result.worst[i].cross_track}, std::to_string(i + 1)});
   return c;
 }
 

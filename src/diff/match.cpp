@@ -22,6 +22,8 @@ constexpr double kBehindMm = 10.0;
 // where a reverse move lies on the forward pass it retraces, the run goes on, not back.
 constexpr double kProgressWeight = 0.02;
 constexpr double kBehindWeight = 0.1;
+// The first row goes to the earliest pass of the plan within this of the nearest: pose noise.
+constexpr double kFirstTieMm = 1.0;
 // Lag is measured from the clocks' offset over this long after the robot leaves the start:
 // 20 rows at kerf-run's 20 Hz, enough for a median to shrug off pose noise, short enough
 // that a run that falls behind early is still seen to.
@@ -79,13 +81,7 @@ class Matcher {
  private:
   Candidate search(double x, double y) const {
     Candidate best;
-    if (!locked_) {  // first row: the whole plan, earliest place preferred (a resumed run starts anywhere)
-      for (size_t s = 0; s < plan_.segments(); ++s) {
-        const Candidate c = project(plan_, s, x, y, 0.0, o_.progress_weight, o_.behind_weight);
-        if (c.score < best.score) best = c;
-      }
-      return best;
-    }
+    if (!locked_) return first_match(x, y);
     const double move = std::hypot(x - last_x_, y - last_y_);
     const double ahead = o_.ahead_mm + o_.ahead_per_move * move + o_.ahead_per_error * std::abs(last_error_);
     size_t lo = cursor_seg_, hi = cursor_seg_;
@@ -96,6 +92,26 @@ class Matcher {
       if (c.score < best.score) best = c;
     }
     return best;
+  }
+
+  // The first row: the nearest place on the whole plan (a resumed run starts anywhere), the
+  // earliest of those about as near (a closed path starts where it ends).
+  Candidate first_match(double x, double y) const {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t s = 0; s < plan_.segments(); ++s) nearest = std::min(nearest, project(plan_, s, x, y, 0.0, 0.0, 0.0).dist);
+    for (size_t s = 0; s < plan_.segments(); ++s) {
+      Candidate c = project(plan_, s, x, y, 0.0, 0.0, 0.0);
+      if (c.dist > nearest + kFirstTieMm) continue;
+      // The first pass this near: follow it down to its own nearest point.
+      while (s + 1 < plan_.segments()) {
+        const Candidate next = project(plan_, s + 1, x, y, 0.0, 0.0, 0.0);
+        if (next.dist > c.dist) break;
+        c = next;
+        ++s;
+      }
+      return c;
+    }
+    return project(plan_, 0, x, y, 0.0, 0.0, 0.0);
   }
 
   // The plan's time at the match. At a row of a planned stop the place does not say when,

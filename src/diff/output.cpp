@@ -15,7 +15,11 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 std::string format(const char* f, double a) {
   char buf[96];
   std::snprintf(buf, sizeof buf, f, a);
-  return buf;
+  std::string s = buf;
+  // A value that rounds to zero prints without a sign: "-0.000" reads as a wrong sign.
+  const bool zero = s.find_first_of("123456789") == std::string::npos;
+  if (zero && !s.empty() && (s[0] == '-' || s[0] == '+')) s.erase(0, 1);
+  return s;
 }
 
 Json figures_json(const ErrorFigures& f) {

@@ -217,6 +217,19 @@ TEST(DiffKnownAnswers, RobotThatStopsHalfwayCoversHalfThePlan) {
   EXPECT_FALSE(r.time.arrived);
 }
 
+// A resumed run: the log starts two thirds of the way through a long plan, 300 mm from
+// where the plan starts. It is matched where it is, and covers the last third.
+TEST(DiffKnownAnswers, ALogThatStartsPartWayIsMatchedWhereItIs) {
+  const Trajectory plan = td::plan_along([](double u) { return td::Pose{u, 0.3 * u, 0.0}; }, 0.0, 3000.0, kFeed, kPlanDt);
+  std::vector<td::SynthRow> rows = follow(plan, 0.0, 0.5);
+  rows.erase(rows.begin(), rows.begin() + static_cast<std::ptrdiff_t>(2 * rows.size() / 3));
+  const DiffResult r = run_diff(plan, log_of(rows));
+  EXPECT_NEAR(r.overall.cross_track.max, 0.5, kKnownMm);
+  EXPECT_LT(r.overall.along_track.max, kKnownS);
+  EXPECT_NEAR(r.coverage.fraction, 1.0 / 3.0, 0.01);
+  EXPECT_TRUE(r.time.arrived);
+}
+
 // Section 0 (O) tracked 1 mm left, a link on it, section 1 (I) from 2 to 3 mm right.
 TEST(DiffFigures, PerSectionAndPerKind) {
   Trajectory a = td::plan_along([](double u) { return td::Pose{u, 0.0, 0.0}; }, 0.0, 300.0, kFeed, kPlanDt, 'O', 0);
