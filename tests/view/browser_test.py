@@ -39,6 +39,7 @@ COLOUR_QUORUM = 0.5  # share of them that must show the section's colour (marks 
 HOVER_SECTIONS = 4  # sections hovered per page (the longest of each type first)
 SLIDER_TIMES = 9  # times checked per page
 WHEEL_TRIES = 6  # wheel zooms towards a section too small to hover at the fitted zoom
+PLAY_WAIT_S = 0.6  # playing this long at 10x must move the slider on
 WHEEL_DELTA = 400  # per try: the page zooms by exp(400 * 0.0015), about 1.8 times
 WINDOW = (1400, 900)
 SAMPLE_EXTS = (".svg", ".dxf", ".stl", ".3mf", ".obj", ".ply")
@@ -308,6 +309,85 @@ def check_colours(d, plan, colours, fails, name):
     return len(counts)
 
 
+def view_box(d):
+    return d.execute_script("""
+      const b = document.getElementById('map').viewBox.baseVal, w = document.getElementById('map').clientWidth;
+      const bar = document.getElementById('scalebar-bar').getBoundingClientRect().width;
+      const label = document.getElementById('scalebar-label').textContent;
+      return {x: b.x, y: b.y, w: b.width, h: b.height, px: w, bar: bar, label: label};""")
+
+
+def check_scale_bar(v, fails, name, when):
+    m = re.match(r"([0-9.e+-]+) (mm|m)$", v["label"])
+    if not fails.check(m is not None, "%s: scale bar label %r" % (name, v["label"])):
+        return
+    mm = float(m.group(1)) * (1000 if m.group(2) == "m" else 1)
+    true_px = mm * v["px"] / v["w"]
+    fails.check(abs(v["bar"] - true_px) <= 1.0, "%s: %s the %s scale bar is %.1f px long, %s is %.1f px on the map" %
+                (name, when, v["label"], v["bar"], v["label"], true_px))
+
+
+def check_controls(d, plan, fails, name):
+    """Pan and zoom with the wheel, a drag and a pinch; the scale bar; f, space, zoom to selection."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.actions import interaction
+    from selenium.webdriver.common.actions.action_builder import ActionBuilder
+    from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
+    from selenium.webdriver.common.keys import Keys
+    body = d.find_element("tag name", "body")
+    d.execute_script("kerfView.fit()")
+    fit = view_box(d)
+    check_scale_bar(fit, fails, name, "fitted,")
+    rect = d.execute_script("const r = document.getElementById('map').getBoundingClientRect(); return [r.left, r.top, r.width, r.height]")
+    cx, cy = int(rect[0] + rect[2] / 2), int(rect[1] + rect[3] / 2)
+    ActionChains(d).scroll_from_origin(ScrollOrigin.from_viewport(cx, cy), 0, -WHEEL_DELTA).perform()
+    wheel = view_box(d)
+    fails.check(abs(wheel["w"] / fit["w"] - math.exp(-WHEEL_DELTA * 0.0015)) < 0.02,
+                "%s: the wheel zoomed by %.3f" % (name, fit["w"] / wheel["w"]))
+    check_scale_bar(wheel, fails, name, "after the wheel,")
+    ab = ActionBuilder(d)
+    ab.pointer_action.move_to_location(cx, cy).pointer_down()
+    for step in range(1, 5):
+        ab.pointer_action.move_to_location(cx + 30 * step, cy + 15 * step)
+    ab.pointer_action.pointer_up()
+    ab.perform()
+    drag = view_box(d)
+    fails.check(abs((wheel["x"] - drag["x"]) - 120 * wheel["w"] / wheel["px"]) < 0.02 * wheel["w"],
+                "%s: a 120 px drag moved the view by %.2f mm, not %.2f" % (name, wheel["x"] - drag["x"], 120 * wheel["w"] / wheel["px"]))
+    ab = ActionBuilder(d)
+    fingers = [ab.add_pointer_input(interaction.POINTER_TOUCH, "finger%d" % k) for k in (1, 2)]
+    for k, f in enumerate(fingers):
+        side = -1 if k == 0 else 1
+        f.create_pointer_move(x=cx + side * 40, y=cy)
+        f.create_pointer_down(button=0)
+        for step in range(1, 5):
+            f.create_pointer_move(duration=20, x=cx + side * (40 + 10 * step), y=cy)
+        f.create_pointer_up(button=0)
+    ab.perform()
+    pinch = view_box(d)
+    fails.check(abs(drag["w"] / pinch["w"] - 2.0) < 0.1, "%s: spreading two fingers from 80 to 160 px zoomed by %.3f" %
+                (name, drag["w"] / pinch["w"]))
+    check_scale_bar(pinch, fails, name, "after a pinch,")
+    body.send_keys("f")
+    again = view_box(d)
+    fails.check(abs(again["w"] - fit["w"]) < 1e-6 * fit["w"] and abs(again["x"] - fit["x"]) < 1e-6 * fit["w"],
+                "%s: f did not fit the drawing again" % name)
+    smallest = min(range(len(plan["sections"])), key=lambda i: plan["sections"][i]["length"])
+    d.execute_script("document.querySelector('#list-sections li[data-index=\"' + arguments[0] + '\"]').click(); kerfView.fit()", smallest)
+    d.find_element("id", "zoom-sel").click()
+    fails.check(view_box(d)["w"] < fit["w"], "%s: zoom to selection did not zoom in" % name)
+    # Space plays and pauses; zoomed in on a selection the page must still animate.
+    d.execute_script("kerfView.setTime(0)")
+    body.send_keys(Keys.SPACE)
+    time.sleep(PLAY_WAIT_S)
+    body.send_keys(Keys.SPACE)
+    played = d.execute_script("return kerfView.time()")
+    time.sleep(PLAY_WAIT_S / 2)
+    fails.check(played > 0 and d.execute_script("return kerfView.time()") == played,
+                "%s: space did not play and pause (t %.3f s)" % (name, played))
+    d.execute_script("kerfView.fit(); kerfView.setTime(kerfView.duration)")
+
+
 # ---------- making the pages ----------
 
 def plan_samples(kerf, samples_dir, out, fails):
@@ -379,9 +459,17 @@ def bench(d, kerf, samples_dir, out):
     t0 = time.time()
     ready = open_page(d, html)
     wall = time.time() - t0
-    nav = d.execute_script("const n = performance.getEntriesByType('navigation')[0]; return n ? n.loadEventEnd : null")
-    print("bench: %d trajectory rows, page %.2f MB, ready %s, %.2f s from get() to ready, load event at %.0f ms (%s)" %
-          (rows, os.path.getsize(html) / 1e6, ready, wall, nav or -1, r.returncode))
+    ready_ms = d.execute_script("return kerfView.readyMs")
+    # Interactive: a hover and a slider move answered, timed in the page.
+    react_ms = d.execute_script("""
+      const t0 = performance.now();
+      kerfView.setTime(kerfView.duration / 2);
+      document.querySelector('#map .section').dispatchEvent(new MouseEvent('mouseover', {bubbles: true}));
+      return performance.now() - t0;""")
+    shown = json.loads(re.search(r'id="kerf-data">(.*?)</script>', open(html).read(), re.S).group(1))["summary"]["rows_shown"]
+    print("bench: %d trajectory rows (%d drawn), page %.2f MB, interactive %.0f ms after navigation start "
+          "(%.2f s wall for get()), a slider move and a hover answered in %.1f ms (plan status %d)" %
+          (rows, shown, os.path.getsize(html) / 1e6, ready_ms, wall, react_ms, r.returncode))
 
 
 def main():
@@ -420,6 +508,7 @@ def main():
                             "-o", os.path.join(out, "cardioid.view.html")], capture_output=True, text=True)
         if fails.check(v.returncode == 0, "kerf view --run failed: " + v.stderr):
             check_page(d, out, "cardioid.view", colours, fails, expect_run=True)
+            check_controls(d, json.load(open(os.path.join(out, "cardioid.plan.json"))), fails, "cardioid.view")
         print("browser_test: %s" % ("PASS" if not fails.items else "%d FAILURES" % len(fails.items)))
         return 0 if not fails.items else 1
     finally:

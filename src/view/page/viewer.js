@@ -273,7 +273,7 @@
   function bladeMark(colour, label) {
     const g = el("g", {});
     const turn = el("g", { class: "turn" }, g);
-    el("path", { d: "M14 0L-7 -7L-3 0L-7 7Z", style: "fill:" + colour + ";stroke:#fff;stroke-width:1.2" }, turn);
+    el("path", { d: "M18 0L-9 -9L-4 0L-9 9Z", style: "fill:" + colour + ";stroke:#fff;stroke-width:1.5" }, turn);
     el("circle", { r: 2.5, style: "fill:#fff;stroke:" + colour + ";stroke-width:1.2" }, turn);
     if (label) {
       const t = el("text", { x: 0, y: -15, style: "fill:" + colour + ";font-weight:bold" }, g);
@@ -440,13 +440,16 @@
     const item = kind === "section" ? data.sections[i] : kind === "link" ? data.links[i] : data.unreachable[i];
     return bboxOf(item.pts);
   }
+  // The selection is a wide halo under its item (a CSS filter would be re-rendered at every
+  // zoom step, which is slow when zoomed in on it).
   function select(it) {
-    if (selected) selected.el.classList.remove("selected-item");
+    layers.highlight.textContent = "";
     for (const li of document.querySelectorAll("ol.items li.selected")) li.classList.remove("selected");
     selected = it;
     document.getElementById("zoom-sel").disabled = !it;
     if (!it) return;
-    it.el.classList.add("selected-item");
+    const item = it.kind === "section" ? data.sections[it.index] : it.kind === "link" ? data.links[it.index] : data.unreachable[it.index];
+    el("path", { d: pathData(item.pts, false), class: "highlight" }, layers.highlight);
     const li = document.querySelector('ol.items li[data-kind="' + it.kind + '"][data-index="' + it.index + '"]');
     if (li) li.classList.add("selected");
     showInfo(it.kind, it.index);
@@ -570,6 +573,7 @@
   // For tests and scripts: where a world point is on the screen, and the blade's pose.
   window.kerfView = {
     ready: true,
+    readyMs: performance.now(), // since navigation started: the time to interactive
     duration: duration,
     setTime: setTime,
     fit: fit,
