@@ -130,6 +130,19 @@ TEST(MpcClosedLoop, ConvergesFromInsideACircleCloseToRmin) {
   EXPECT_LT(late_worst, kSettledMm);
 }
 
+TEST(MpcClosedLoop, FollowsACircleAtExactlyRmin) {
+  // The planner's Dubins arcs turn at exactly Rmin: the feed-forward sits on the blade's
+  // limit, so the bound is active at every step. Starting on the circle, the robot must stay
+  // on it without ever turning tighter.
+  const MpcConfig config;
+  const Path path = circle_path(config.rmin);
+  const LoopStats s =
+      run_loop(path, path.pose(0.0), 10.0,
+               [&](const Pose2& p) { return std::hypot(p.x, p.y) - config.rmin; }, config);
+  EXPECT_EQ(s.failed, 0);
+  EXPECT_LT(s.worst_after_settle, kSettledMm);
+}
+
 TEST(MpcClosedLoop, TracksARetracedKerf) {
   // 3 s forward, 1 s stopped, 4 s backwards along the same line, from 2 mm off.
   const Path path = retrace_path(3.0, 1.0);

@@ -15,6 +15,9 @@
 //      effect and the next `horizon` reference steps.
 //   3. Send result.u[0]. If result.status is Failed, send the feed-forward instead (the
 //      controller does not do that for you: the caller logs it).
+//   4. Call reset() whenever what was sent differs from the last result.u[0] for other
+//      reasons (a hold, a wait), or solves were skipped: the warm start shifts the previous
+//      solution by exactly one step, and the rate weight compares with its first command.
 //
 // What it does not do: it knows nothing about dead bands, wheel gain errors, latency or
 // integer command resolution. Those belong to the caller (src/executor), which maps the
@@ -72,7 +75,9 @@ struct MpcConfig {
   int horizon = 20;           // steps N
   double step = 0.05;         // s per step
   double wheel_base = 258.0;  // mm
-  double wheel_max = 500.0;   // mm/s, either wheel
+  double wheel_max = 500.0;   // mm/s, either wheel (enforced through a box inside it: the
+                              // straight-ahead top speed loses up to 1 %, the tightest turns
+                              // more when Rmin > wheel_base / 2; blade_coordinates.hpp)
   double rmin = 127.0;        // mm, the blade's minimum turning radius
   MpcWeights weights;
   int max_iterations = 3;     // Ipopt iterations per solve; the last (feasible) iterate is
