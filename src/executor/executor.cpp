@@ -26,8 +26,12 @@ constexpr double kFitWindow = 0.5;  // s
 constexpr double kCrossTrackWindow = 2.0;  // s
 // How long to wait for the first pose before giving up.
 constexpr double kFirstPoseWait = 2.0;  // s
-// After the stop, how long the link may take to deliver the zero (a frozen robot thaws).
-constexpr double kStopLinger = 1.0;  // s
+// After the stop the link stays open this long, for the zero to be taken (a robot whose link
+// froze for less than this gets it when it thaws) before the other end sees it close.
+constexpr double kStopLinger = 0.5;  // s
+// A receiver thread that has not looked for this long is broken or starved beyond any use:
+// its silence is then judged from now, whatever it last saw.
+constexpr double kWatcherGone = 1.0;  // s
 // A period that overran is counted as at most this many periods of plan time.
 constexpr double kMaxPeriods = 2.0;
 
@@ -98,7 +102,11 @@ std::optional<Fault> Loop::check_faults(double now) {
   if (sensors.latched.overcurrent())
     return Fault{RunStatus::Overcurrent, std::string("overcurrent on the ") + (sensors.latched.overcurrent_left ? "left" : "right") + " wheel (stalled?)"};
   if (s_.link.sensors) {
-    const double since = sensors.last_frame >= 0 ? now - sensors.last_frame : now - p_.link.stream_started();
+    // Judged at the reader's last look, not now: a reader the machine starved has not seen
+    // the frames that are waiting for it, and that is not the robot's silence.
+    double seen = std::max(sensors.last_look, p_.link.stream_started());
+    if (now - seen > kWatcherGone) seen = now;
+    const double since = sensors.last_frame >= 0 ? seen - sensors.last_frame : seen - p_.link.stream_started();
     const double limit = sensors.last_frame >= 0 ? s_.link.silent_after : s_.link.startup_grace;
     if (since > limit) return Fault{RunStatus::SerialSilent, fmt("no valid sensor frame for %.2f s (limit %.2f s): the link or the robot is frozen", since, limit)};
   }
@@ -157,6 +165,10 @@ RunSummary Loop::run(double start_progress, bool resumed) {
       throw;
     }
   }
+  // The first solve sets the optimiser up and is many times slower than the rest: do it
+  // before the watchdog watches, while the robot stands.
+  p_.controller.solve(p_.reference.at(progress_->progress()).pose, p_.reference.horizon(progress_->progress(), s_.control.step, s_.control.horizon));
+  p_.controller.reset();
   watchdog_.emplace(p_.clock, s_.control.watchdog_after, [this] { p_.link.send_zero(); });
   watchdog_->start();
   const double step = s_.control.step;
@@ -224,7 +236,9 @@ void Loop::period(double now, double dt) {
   if (auto f = check_faults(now)) return stop(*f);
   const PoseSnapshot snap = p_.poses.snapshot(kFitWindow);
   if (snap.jumped) return stop({RunStatus::PoseJump, snap.jump_message});
-  const double age = snap.latest ? now - snap.latest->arrival : INFINITY;
+  // Age at the receiver's last look (see check_faults: the same reason).
+  const double looked = now - snap.last_look > kWatcherGone ? now : snap.last_look;
+  const double age = snap.latest ? std::max(looked, snap.latest->arrival) - snap.latest->arrival : INFINITY;
   if (age > s_.pose.stale_after) return stop({RunStatus::PoseStale, fmt("no pose for %.2f s (limit %.2f s)", age, s_.pose.stale_after)});
   std::vector<PoseSample> recent;
   for (const PoseSample& s : snap.recent)

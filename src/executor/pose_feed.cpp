@@ -86,7 +86,11 @@ void PoseFeed::receive_loop() {
   std::array<char, 512> buf{};
   while (running_) {
     pollfd p{fd_, POLLIN, 0};
-    if (::poll(&p, 1, kReceiveWaitMs) <= 0) continue;
+    if (::poll(&p, 1, kReceiveWaitMs) <= 0) {
+      std::lock_guard lock(mutex_);
+      counts_.last_look = clock_.now();
+      continue;
+    }
     const ssize_t n = ::recv(fd_, buf.data(), buf.size(), 0);
     if (n <= 0) continue;
     accept(std::string_view(buf.data(), static_cast<size_t>(n)));
@@ -97,6 +101,7 @@ void PoseFeed::accept(std::string_view text) {
   const double arrival = clock_.now();
   const std::optional<PoseDatagram> d = parse_pose_datagram(text);
   std::lock_guard lock(mutex_);
+  counts_.last_look = arrival;
   if (!d) {
     ++counts_.bad;
     return;

@@ -48,6 +48,7 @@ struct PoseSnapshot {
   bool jumped = false;             // a jump was seen (latched)
   std::string jump_message;
   size_t good = 0, bad = 0, low_quality = 0;
+  double last_look = -1.0;  // clock s the receiver last found the socket quiet or read it
 };
 
 class PoseFeed {

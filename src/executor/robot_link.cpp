@@ -75,7 +75,12 @@ bool RobotLink::stop() {
 }
 
 void RobotLink::finish(double linger) {
+  // A pseudo-terminal or a USB adaptor reports its queue empty while the robot may not have
+  // acted yet (or is frozen and will thaw): keep the link open for the whole linger, so the
+  // zero is taken before the other end sees the link close.
+  const double until = clock_.now() + linger;
   port_.drain(linger * clock_.wall_per_second());
+  clock_.sleep_until(until);
   reading_ = false;
   if (reader_.joinable()) reader_.join();
 }
@@ -97,9 +102,15 @@ void RobotLink::read_loop() {
       report_.read_error = e.what();
       return;
     }
-    if (n == 0) continue;
+    const double looked = clock_.now();
+    if (n == 0) {
+      std::lock_guard lock(sensor_mutex_);
+      report_.last_look = looked;
+      continue;
+    }
     const auto frames = decoder.feed(std::span(buf).first(n));
     std::lock_guard lock(sensor_mutex_);
+    report_.last_look = looked;
     for (const oi::SensorState& s : frames) {
       oi::SensorState& l = report_.latched;
       l.bump_left |= s.bump_left;

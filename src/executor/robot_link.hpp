@@ -28,6 +28,8 @@ namespace kerf::executor {
 struct SensorReport {
   oi::SensorState latched;     // every flag seen set since start() (a bump stays a bump)
   double last_frame = -1.0;    // clock time of the last valid frame; -1 before the first
+  double last_look = -1.0;     // clock time the reader last found the link quiet or read it:
+                               // silence counts only up to here (a starved reader saw nothing)
   size_t frames = 0;
   size_t bad_frames = 0;
   std::string read_error;      // non-empty once reading failed (the link is gone)
@@ -50,8 +52,8 @@ class RobotLink {
   // Pause the stream, then a zero Drive Direct: the last bytes on the link. Best effort
   // (returns false if a write failed); idempotent.
   bool stop();
-  // After stop(): wait up to `linger` clock seconds for the queued bytes to leave (a frozen
-  // robot may still take them), then stop the reader thread.
+  // After stop(): keep the link open for `linger` clock seconds, so the queued bytes leave
+  // and a frozen robot that thaws meanwhile still takes them; then stop the reader thread.
   void finish(double linger);
 
   SensorReport sensors() const;

@@ -30,7 +30,7 @@ struct PoseSettings {
   double jump_mm = 10.0;     // between consecutive poses; ~0.3 mm is normal at the feed rate
   double jump_rad = 0.2;     // heading change between consecutive poses
   double min_quality = 0.5;  // poses below it are ignored
-  double latency = 0.0;      // s between the pose's instant and its arrival
+  double latency = 0.02;     // s between the pose's instant and its arrival (mocap estimate)
 };
 
 // The wheel calibration: actual = gain * command + offset (mm/s) per wheel.
@@ -53,7 +53,8 @@ struct ControlSettings {
   double weight_input = 1.0e-3;
   int max_iterations = 10;          // Ipopt iterations per solve
   double abort_cross_track = 15.0;  // mm: beyond it the run stops
-  double command_latency = 0.0;     // s from sending a command to the wheels following it
+  double command_latency = 0.06;    // s from sending a command to the wheels following it:
+                                    // a serial hop (~0.01) and the motors' lag (~0.05), estimated
   double watchdog_after = 0.2;      // s without a fresh command before the watchdog sends zero
   double lag_full_rate = 2.0;       // mm of along-track lag below which the plan runs at rate 1
   double lag_zero_rate = 10.0;      // mm of lag at which the plan clock stops

@@ -40,9 +40,11 @@ std::string number(double v) {
   return buf;
 }
 
-std::vector<std::string> sim_arguments(const RunOptions& o, const formats::TrajectoryRow& first, int pose_port) {
+// The simulated robot starts at `start` (the plan's first pose, or where a resumed run
+// stopped) moved by --sim-start.
+std::vector<std::string> sim_arguments(const RunOptions& o, const Pose2& start, int pose_port) {
   std::vector<std::string> args{
-      "--start", number(first.x + o.sim_start[0]) + "," + number(first.y + o.sim_start[1]) + "," + number(first.theta + o.sim_start[2]),
+      "--start", number(start.x + o.sim_start[0]) + "," + number(start.y + o.sim_start[1]) + "," + number(start.theta + o.sim_start[2]),
       "--pose-port", std::to_string(pose_port), "--truth", truth_path_for(o.log), "--time-scale", number(o.time_scale)};
   if (o.sim_profile) args.insert(args.end(), {"--profile", *o.sim_profile});
   for (const std::string& f : o.sim_faults) args.insert(args.end(), {"--fault", f});
@@ -83,14 +85,15 @@ int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory pl
   ScaledClock clock(o.time_scale);
   const int pose_port = o.pose_port ? *o.pose_port : (o.sim ? 0 : profile.pose.port);
   PoseFeed poses(pose_port, profile.pose, clock);
+  const Reference reference(std::move(plan), profile.robot.wheel_base);
+  const double start = resumed ? resumed->last_progress : reference.start_time();
   std::unique_ptr<SimChild> sim;
   std::string device = o.port.value_or("");
   if (o.sim) {
-    sim = std::make_unique<SimChild>(find_sim_executable(), sim_arguments(o, plan.rows.front(), poses.port()), kSimStartWall);
+    sim = std::make_unique<SimChild>(find_sim_executable(), sim_arguments(o, reference.at(start).pose, poses.port()), kSimStartWall);
     device = sim->device();
   }
   SerialPort port(device, profile.link.baud);
-  const Reference reference(std::move(plan), profile.robot.wheel_base);
   std::unique_ptr<Controller> controller = make_mpc_controller(mpc_config(profile, reference.trajectory()));
   RunLog log(o.log, resumed.has_value());
   write_log_head(log, o, sha, profile, reference.trajectory(), resumed);
@@ -101,7 +104,7 @@ int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory pl
   Executor executor(parts, resumed ? resumed->last_t : 0.0);
   RunSummary s;
   try {
-    s = executor.run(resumed ? resumed->last_progress : reference.start_time(), resumed.has_value());
+    s = executor.run(start, resumed.has_value());
   } catch (const ResumeRefused& e) {
     log.comment(std::string("resume refused: ") + e.what());
     std::cerr << "kerf-run: cannot resume: " << e.what() << "\n";

@@ -1,0 +1,122 @@
+// The wheel-command layer: the calibration's inverse, error-diffusion rounding, no
+// unplanned reversals, the early reversal command at planned stops, and the estimator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "executor/wheel_commands.hpp"
+
+using namespace kerf::executor;
+
+namespace {
+ControlSettings paper_settings() { return ControlSettings{}; }  // the authors' calibration
+}  // namespace
+
+TEST(RunWheelCommands, CalibrationModel) {
+  const WheelCalibration c{0.855, -1.889, 5.0};
+  EXPECT_DOUBLE_EQ(c.actual(0), 0.0);
+  EXPECT_DOUBLE_EQ(c.actual(4), 0.0);  // inside the dead band
+  EXPECT_NEAR(c.actual(30), 0.855 * 30 - 1.889, 1e-12);
+  EXPECT_NEAR(c.actual(-30), -0.855 * 30 - 1.889, 1e-12);
+}
+
+TEST(RunWheelCommands, InvertsTheCalibrationToTheNearestInteger) {
+  WheelCommandLayer layer(paper_settings(), kerf::formats::DwellLaw{});
+  const WheelCommand c = layer.command({26.6, 26.6}, {26.6, 26.6});
+  // (26.6 + 1.889) / 0.855 = 33.3 -> 33; (26.6 + 0.611) / 0.7337 = 37.09 -> 37.
+  EXPECT_EQ(c.left, 33);
+  EXPECT_EQ(c.right, 37);
+  EXPECT_NEAR(c.expected.left, 0.855 * 33 - 1.889, 1e-12);
+}
+
+TEST(RunWheelCommands, ErrorDiffusionDeliversTheMeanSpeed) {
+  WheelCommandLayer layer(paper_settings(), kerf::formats::DwellLaw{});
+  // 1.2 mm/s is below the slowest speed a wheel can turn (about 2.4 mm/s left): the mean
+  // over many periods must still come out right.
+  double sum_left = 0, sum_right = 0;
+  constexpr int kPeriods = 400;
+  for (int i = 0; i < kPeriods; ++i) {
+    const WheelCommand c = layer.command({1.2, 13.7}, {1.2, 13.7});
+    EXPECT_GE(c.left, 0);
+    sum_left += c.expected.left;
+    sum_right += c.expected.right;
+  }
+  EXPECT_NEAR(sum_left / kPeriods, 1.2, 0.05);
+  EXPECT_NEAR(sum_right / kPeriods, 13.7, 0.05);
+}
+
+TEST(RunWheelCommands, NeverTurnsAWheelAgainstItsPlannedDirection) {
+  WheelCommandLayer layer(paper_settings(), kerf::formats::DwellLaw{});
+  layer.command({20, 20}, {20, 20});
+  // The MPC asks the left wheel to back up a little while the plan has it going forward.
+  const WheelCommand c = layer.command({-3.0, 25}, {0.4, 20});
+  EXPECT_EQ(c.left, 0);
+  EXPECT_GT(c.right, 0);
+  EXPECT_EQ(layer.direction(0), 1);  // no reversal started
+  // A planned stop of a wheel: zero.
+  EXPECT_EQ(layer.command({2.0, 2.0}, {0.0, 0.0}).left, 0);
+}
+
+TEST(RunWheelCommands, PrearmsAReversalSoItsPauseEndsWithTheStop) {
+  const kerf::formats::DwellLaw dwell;  // 2 s below 17.5 mm/s, else 1.377 - 0.021 v
+  ControlSettings s = paper_settings();
+  s.command_latency = 0.0;
+  WheelCommandLayer layer(s, dwell);
+  layer.command({20, 20}, {20, 20});  // both wheels have turned forward
+  // Going backwards after the stop: 3 s left is too early for any pause.
+  WheelCommand c = layer.hold(3.0, {-26.6, -26.6});
+  EXPECT_EQ(c.left, 0);
+  EXPECT_EQ(c.right, 0);
+  // 2 s left: the slow pause fits exactly, at a speed below 17.5 mm/s, backwards.
+  c = layer.hold(1.99, {-26.6, -26.6});
+  EXPECT_LT(c.left, 0);
+  EXPECT_LT(c.right, 0);
+  const WheelCalibration cal = layer.calibration(0);
+  EXPECT_LT(std::abs(cal.actual(c.left)), dwell.slow_below);
+  EXPECT_EQ(layer.direction(0), -1);
+  // It keeps the same command to the end of the stop (the pause's clock must run).
+  const WheelCommand again = layer.hold(1.0, {-26.6, -26.6});
+  EXPECT_EQ(again.left, c.left);
+  // No reversal, no early command: a wheel that goes on the way it went.
+  WheelCommandLayer fwd(s, dwell);
+  fwd.command({20, 20}, {20, 20});
+  EXPECT_EQ(fwd.hold(0.5, {26.6, 26.6}).left, 0);
+}
+
+TEST(RunWheelCommands, ShortStopUsesTheLinearBranchOfThePause) {
+  const kerf::formats::DwellLaw dwell;
+  ControlSettings s = paper_settings();
+  s.command_latency = 0.0;
+  WheelCommandLayer layer(s, dwell);
+  layer.command({20, 20}, {20, 20});
+  // 0.82 s left: the pause of a wheel starting at 26.6 mm/s is 1.377 - 0.021 * 26.6 = 0.818 s.
+  const WheelCommand c = layer.hold(0.8184, {-26.6, -26.6});
+  ASSERT_LT(c.left, 0);
+  const double speed = std::abs(layer.calibration(0).actual(c.left));
+  EXPECT_NEAR(dwell.at(speed), 0.8184, 0.03);  // within one mm/s of command resolution
+}
+
+TEST(RunWheelCommands, EstimatorFindsAWrongGain) {
+  // The motor's true gain is 10 % above the profile's; the offset is right.
+  WheelEstimator est({0.855, -1.889, 5.0});
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> cmd(20.0, 60.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double c = cmd(rng);
+    est.update(c, 0.9405 * c - 1.889 + noise(rng));
+  }
+  // What matters is the speed predicted for a command: with 1 mm/s of noise and about 200
+  // measurements remembered, within a few tenths of a mm/s across the range.
+  for (int c : {25, 40, 55}) EXPECT_NEAR(est.calibration().actual(c), 0.9405 * c - 1.889, 0.4) << c;
+  EXPECT_NEAR(est.calibration().gain, 0.9405, 0.03);
+  EXPECT_GT(est.updates(), 1900);
+}
+
+TEST(RunWheelCommands, EstimatorIgnoresOutliers) {
+  WheelEstimator est({0.855, -1.889, 5.0});
+  for (int i = 0; i < 100; ++i) est.update(30.0, 0.0);  // a stalled wheel: not calibration data
+  EXPECT_DOUBLE_EQ(est.calibration().gain, 0.855);
+  EXPECT_EQ(est.updates(), 0);
+}
