@@ -17,3 +17,8 @@ if(KERF_SYSTEM_PYTHON)
 else()
   message(WARNING "python3 not found: the kerf view browser test is not registered")
 endif()
+
+# The real `kerf view` and `kerf plan --formats html`.
+kerf_test(kerf_view_cli_test SOURCES view_cli_test.cpp DEPS)
+target_compile_definitions(kerf_view_cli_test PRIVATE KERF_EXE="$<TARGET_FILE:kerf>")
+add_dependencies(kerf_view_cli_test kerf)

@@ -509,12 +509,30 @@ def main():
         if fails.check(v.returncode == 0, "kerf view --run failed: " + v.stderr):
             check_page(d, out, "cardioid.view", colours, fails, expect_run=True)
             check_controls(d, json.load(open(os.path.join(out, "cardioid.plan.json"))), fails, "cardioid.view")
+        check_without_trajectory(d, a.kerf, samples, os.path.join(out, "notraj"), fails)
         print("browser_test: %s" % ("PASS" if not fails.items else "%d FAILURES" % len(fails.items)))
         return 0 if not fails.items else 1
     finally:
         d.quit()
         if not a.keep:
             shutil.rmtree(out, ignore_errors=True)
+
+
+def check_without_trajectory(d, kerf, samples, out, fails):
+    """A plan.json alone: the plan is drawn and explained, without the player."""
+    r = subprocess.run([kerf, "plan", "-q", "--formats", "json", "-o", out, os.path.join(samples, "square_in_square.svg")],
+                       capture_output=True, text=True)
+    v = subprocess.run([kerf, "view", os.path.join(out, "square_in_square.plan.json")], capture_output=True, text=True)
+    if not fails.check(r.returncode in (0, 3) and v.returncode == 0, "no-trajectory page: %s %s" % (r.stderr, v.stderr)):
+        return
+    name = "square_in_square (no trajectory)"
+    fails.check(open_page(d, os.path.join(out, "square_in_square.html")), "%s: the page never became ready" % name)
+    check_console(d, fails, name)
+    plan = json.load(open(os.path.join(out, "square_in_square.plan.json")))
+    check_elements(d, plan, fails, name)
+    check_hover(d, plan, fails, name)
+    fails.check(not d.find_element("id", "player").is_displayed(), "%s: the player is shown with nothing to play" % name)
+    print("  %-22s checked" % name, flush=True)
 
 
 def screenshot(d, a, out):
