@@ -31,14 +31,16 @@ double value_of(const Match& m, Measure what) {
   return 0.0;
 }
 
-// Figures of one measure over the matches named by idx (lag only where it counts).
-ErrorFigures figures_of(const std::vector<Match>& matches, const std::vector<size_t>& idx, Measure what,
+// Figures of one measure over the matches named by idx, or all of them when idx is null
+// (lag only where it counts).
+ErrorFigures figures_of(const std::vector<Match>& matches, const std::vector<size_t>* idx, Measure what,
                         std::vector<double>& buffer) {
   buffer.clear();
   ErrorFigures f;
   double sum = 0.0, sum2 = 0.0;
-  for (const size_t i : idx) {
-    const Match& m = matches[i];
+  const size_t n_rows = idx ? idx->size() : matches.size();
+  for (size_t k = 0; k < n_rows; ++k) {
+    const Match& m = matches[idx ? (*idx)[k] : k];
     if (what == Measure::AlongTrack && !m.timed) continue;
     const double v = value_of(m, what);
     sum += v;
@@ -55,7 +57,7 @@ ErrorFigures figures_of(const std::vector<Match>& matches, const std::vector<siz
   return f;
 }
 
-ErrorSet error_set(const std::vector<Match>& matches, const std::vector<size_t>& idx, std::vector<double>& buffer) {
+ErrorSet error_set(const std::vector<Match>& matches, const std::vector<size_t>* idx, std::vector<double>& buffer) {
   return {figures_of(matches, idx, Measure::CrossTrack, buffer), figures_of(matches, idx, Measure::AlongTrack, buffer),
           figures_of(matches, idx, Measure::Heading, buffer)};
 }
@@ -68,9 +70,7 @@ size_t kind_index(char kind) {
 
 void group_figures(const PlanPath& plan, DiffResult& r) {
   std::vector<double> buffer;
-  std::vector<size_t> all(r.matches.size());
-  std::iota(all.begin(), all.end(), size_t{0});
-  r.overall = error_set(r.matches, all, buffer);
+  r.overall = error_set(r.matches, nullptr, buffer);
 
   std::array<std::vector<size_t>, kKinds.size()> by_kind;
   std::vector<size_t> forward, reverse;
@@ -83,11 +83,11 @@ void group_figures(const PlanPath& plan, DiffResult& r) {
     if (plan.section(seg) >= 0) by_section[plan.section(seg)].push_back(i);
   }
   for (size_t k = 0; k < kKinds.size(); ++k)
-    if (!by_kind[k].empty()) r.kinds.push_back({kKinds[k], error_set(r.matches, by_kind[k], buffer)});
-  r.forward = error_set(r.matches, forward, buffer);
-  r.reverse = error_set(r.matches, reverse, buffer);
+    if (!by_kind[k].empty()) r.kinds.push_back({kKinds[k], error_set(r.matches, &by_kind[k], buffer)});
+  r.forward = error_set(r.matches, &forward, buffer);
+  r.reverse = error_set(r.matches, &reverse, buffer);
   for (const auto& [id, idx] : by_section)
-    r.sections.push_back({id, plan.kind(r.matches[idx.front()].segment), error_set(r.matches, idx, buffer)});
+    r.sections.push_back({id, plan.kind(r.matches[idx.front()].segment), error_set(r.matches, &idx, buffer)});
 }
 
 std::optional<RadialFigures> radial_figures(const PlanPath& plan, const Log& log, const std::vector<Match>& matches) {
@@ -118,33 +118,58 @@ std::optional<RadialFigures> radial_figures(const PlanPath& plan, const Log& log
   return f;
 }
 
+// The union of spans that arrive nearly in order (the matcher's progress only moves forward):
+// each is merged on arrival, and only one that reaches back before the last merged span is
+// set aside, to be sorted in at the end. Memory follows the gaps, not the rows.
+class SpanUnion {
+ public:
+  void add(double a, double b) {
+    if (merged_.empty() || a > merged_.back().second) {
+      merged_.emplace_back(a, b);
+    } else if (a >= merged_.back().first) {
+      merged_.back().second = std::max(merged_.back().second, b);
+    } else {
+      stray_.emplace_back(a, b);
+    }
+  }
+  // Length of the union within [lo, hi].
+  double length(double lo, double hi) {
+    merged_.insert(merged_.end(), stray_.begin(), stray_.end());
+    if (!stray_.empty()) std::sort(merged_.begin(), merged_.end());
+    double total = 0.0, end = lo;
+    for (const auto& [a0, b0] : merged_) {
+      const double a = std::clamp(a0, lo, hi), b = std::clamp(b0, lo, hi);
+      if (b <= end) continue;
+      total += b - std::max(a, end);
+      end = b;
+    }
+    return total;
+  }
+
+ private:
+  std::vector<std::pair<double, double>> merged_, stray_;
+};
+
 // Covered plan travel: the union of the stretches the run passed within the tolerance of.
 CoverageFigures coverage_figures(const PlanPath& plan, const std::vector<Match>& matches, double tol) {
   CoverageFigures c;
   c.tolerance_mm = tol;
   c.planned_mm = plan.length();
-  std::vector<std::pair<double, double>> spans;
+  SpanUnion spans;
   for (size_t i = 0; i < matches.size(); ++i) {
     const Match& m = matches[i];
     c.reached_mm = std::max(c.reached_mm, m.progress);
     const double e = std::abs(m.cross_track);
     if (e > tol) continue;
     const double w = std::sqrt(tol * tol - e * e);
-    spans.emplace_back(m.progress - w, m.progress + w);
-    if (i == 0) continue;
-    const Match& prev = matches[i - 1];
-    const double step = m.progress - prev.progress;
-    if (std::abs(prev.cross_track) <= tol && step > 0.0 && step <= kCoverageGapMm)
-      spans.emplace_back(prev.progress, m.progress);
+    if (i > 0) {
+      const Match& prev = matches[i - 1];
+      const double step = m.progress - prev.progress;
+      if (std::abs(prev.cross_track) <= tol && step > 0.0 && step <= kCoverageGapMm) spans.add(prev.progress, m.progress);
+    }
+    spans.add(m.progress - w, m.progress + w);
   }
-  std::sort(spans.begin(), spans.end());
-  double end = 0.0;
-  for (const auto& [a0, b0] : spans) {
-    const double a = std::clamp(a0, 0.0, c.planned_mm), b = std::clamp(b0, 0.0, c.planned_mm);
-    if (b <= end) continue;
-    c.covered_mm += b - std::max(a, end);
-    end = b;
-  }
+  c.covered_mm = spans.length(0.0, c.planned_mm);
   c.fraction = c.planned_mm > 0.0 ? c.covered_mm / c.planned_mm : 0.0;
   return c;
 }
@@ -211,7 +236,8 @@ std::vector<WorstSpot> worst_spots(const PlanPath& plan, const Log& log, const s
     }
     if (!best || best->cross_track == 0.0) break;
     const LogRow& row = log.rows[best->log_row];
-    out.push_back({static_cast<size_t>(best - matches.data()), row.t, best->plan_t, row.x, row.y, best->px, best->py,
+    const PathPoint q = plan.point(best->segment, best->u);
+    out.push_back({static_cast<size_t>(best - matches.data()), row.t, best->plan_t, row.x, row.y, q.x, q.y,
                    best->cross_track, plan.section(best->segment), plan.kind(best->segment), plan.dir(best->segment)});
   }
   return out;

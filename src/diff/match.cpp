@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace kerf::diff {
 namespace {
@@ -17,11 +18,17 @@ constexpr double kAheadPerError = 2.0;   // the nearest point slides along a ben
 // Behind: a robot that overshoots a stop and comes back, or noise around a slow stretch;
 // small, so a reverse move along the kerf just cut is not matched to the forward pass.
 constexpr double kBehindMm = 10.0;
-// Ties (a reverse move on its own kerf, a dwell) go to the candidate nearest the progress: a
-// candidate 50 mm ahead of it must be 1 mm nearer to win, one 10 mm behind it too, so that
-// where a reverse move lies on the forward pass it retraces, the run goes on, not back.
-constexpr double kProgressWeight = 0.02;
-constexpr double kBehindWeight = 0.1;
+// Where passes of the plan lie on each other (a reverse move on its own kerf, the teeth of a
+// saw-tooth section, a stop) the place does not tell them apart, but the time does: a
+// candidate pays this many mm per s its plan time is away from the one the last row's lag
+// predicts. Saw-tooth passes over one spot are seconds apart, so 1 mm/s outweighs pose noise
+// (about 1 mm), and a robot whose lag really changes pays it only for a row or two.
+constexpr double kTimeWeight = 1.0;
+// The expected plan time follows the run's lag through a low-pass filter of this time
+// constant: a robot that really falls behind is followed within seconds, while a match stuck
+// on the approach to a planned stop (the robot stopped 0.5 mm short of it) falls behind the
+// expected time and so gives way to the stop itself.
+constexpr double kLagFilterS = 2.0;
 // The first row goes to the earliest pass of the plan within this of the nearest: pose noise.
 constexpr double kFirstTieMm = 1.0;
 // Lag is measured from the clocks' offset over this long after the robot leaves the start:
@@ -32,8 +39,9 @@ constexpr double kLagReferenceS = 1.0;
 constexpr double kStillMm = 1e-6;
 
 struct Candidate {
-  size_t seg = 0;
+  size_t seg = 0;   // the segment, moved to the stop's own segment at a planned stop
   double u = 0.0;
+  double t = 0.0;   // plan time at the match
   double qx = 0.0, qy = 0.0;
   double dist = 0.0;
   double progress = 0.0;
@@ -42,8 +50,7 @@ struct Candidate {
 
 double interpolate(double a, double b, double u) { return a + u * (b - a); }
 
-Candidate project(const PlanPath& plan, size_t seg, double x, double y, double cursor, double weight,
-                  double behind_weight) {
+Candidate project(const PlanPath& plan, size_t seg, double x, double y) {
   const auto& a = plan.row(seg);
   const auto& b = plan.row(seg + 1);
   const double abx = b.x - a.x, aby = b.y - a.y;
@@ -58,7 +65,6 @@ Candidate project(const PlanPath& plan, size_t seg, double x, double y, double c
   const double dx = x - c.qx, dy = y - c.qy;
   c.dist = std::sqrt(dx * dx + dy * dy);  // not hypot: this is the inner loop, and no overflow is possible
   c.progress = interpolate(plan.travel(seg), plan.travel(seg + 1), u);
-  c.score = c.dist + (c.progress >= cursor ? weight * (c.progress - cursor) : behind_weight * (cursor - c.progress));
   return c;
 }
 
@@ -67,6 +73,8 @@ class Matcher {
   Matcher(const PlanPath& plan, const MatchOptions& o) : plan_(plan), o_(o) {}
 
   std::vector<Match> run(const Log& log) {
+    if (log.rows.size() >= std::numeric_limits<uint32_t>::max() || plan_.segments() >= std::numeric_limits<uint32_t>::max())
+      throw std::length_error("kerf diff matches logs and plans of fewer than 2^32 rows");
     std::vector<Match> out;
     out.reserve(log.rows.size());
     for (size_t i = 0; i < log.rows.size(); ++i) {
@@ -79,16 +87,19 @@ class Matcher {
   }
 
  private:
-  Candidate search(double x, double y) const {
-    Candidate best;
+  Candidate search(double x, double y, double t_log) const {
     if (!locked_) return first_match(x, y);
     const double move = std::hypot(x - last_x_, y - last_y_);
     const double ahead = o_.ahead_mm + o_.ahead_per_move * move + o_.ahead_per_error * std::abs(last_error_);
+    const double expected = departed_ ? t_log - offset_filter_ : start_t_;
     size_t lo = cursor_seg_, hi = cursor_seg_;
     while (lo > 0 && plan_.travel(lo) > cursor_ - o_.behind_mm) --lo;
     while (hi + 1 < plan_.segments() && plan_.travel(hi + 1) <= cursor_ + ahead) ++hi;
+    Candidate best;
     for (size_t s = lo; s <= hi; ++s) {
-      const Candidate c = project(plan_, s, x, y, cursor_, o_.progress_weight, o_.behind_weight);
+      Candidate c = project(plan_, s, x, y);
+      timed(c, expected);
+      c.score = c.dist + o_.time_weight * std::abs(c.t - expected);
       if (c.score < best.score) best = c;
     }
     return best;
@@ -98,58 +109,69 @@ class Matcher {
   // earliest of those about as near (a closed path starts where it ends).
   Candidate first_match(double x, double y) const {
     double nearest = std::numeric_limits<double>::infinity();
-    for (size_t s = 0; s < plan_.segments(); ++s) nearest = std::min(nearest, project(plan_, s, x, y, 0.0, 0.0, 0.0).dist);
+    for (size_t s = 0; s < plan_.segments(); ++s) nearest = std::min(nearest, project(plan_, s, x, y).dist);
     for (size_t s = 0; s < plan_.segments(); ++s) {
-      Candidate c = project(plan_, s, x, y, 0.0, 0.0, 0.0);
+      Candidate c = project(plan_, s, x, y);
       if (c.dist > nearest + kFirstTieMm) continue;
       // The first pass this near: follow it down to its own nearest point.
       while (s + 1 < plan_.segments()) {
-        const Candidate next = project(plan_, s + 1, x, y, 0.0, 0.0, 0.0);
+        const Candidate next = project(plan_, s + 1, x, y);
         if (next.dist > c.dist) break;
         c = next;
         ++s;
       }
+      timed(c, -std::numeric_limits<double>::infinity());  // a stop's first row
       return c;
     }
-    return project(plan_, 0, x, y, 0.0, 0.0, 0.0);
+    Candidate c = project(plan_, 0, x, y);
+    timed(c, -std::numeric_limits<double>::infinity());
+    return c;
   }
 
-  // The plan's time at the match. At a row of a planned stop the place does not say when,
-  // so the stop's time is the one that keeps the lag as it was (clamped to the stop).
-  double plan_time(const Candidate& c, double t_log, size_t& seg) const {
+  // The plan's time at a candidate. At a row of a planned stop the place does not say when,
+  // so the stop's time is the expected one, clamped to the stop, and the candidate moves to
+  // the stop's segment that holds that time (for its kind and direction).
+  void timed(Candidate& c, double expected) const {
     const bool at_row = c.u <= 0.0 || c.u >= 1.0;
-    if (!at_row) return interpolate(plan_.row(c.seg).t, plan_.row(c.seg + 1).t, c.u);
+    if (!at_row) {
+      c.t = interpolate(plan_.row(c.seg).t, plan_.row(c.seg + 1).t, c.u);
+      return;
+    }
     const size_t k = c.u <= 0.0 ? c.seg : c.seg + 1;
     const size_t a = plan_.still_from(k), b = plan_.still_to(k);
-    const double expected = departed_ ? t_log - last_offset_ : plan_.row(a).t;
-    const double t = std::clamp(expected, plan_.row(a).t, plan_.row(b).t);
-    if (a == b) return t;
-    // The segment whose time holds t, for the stop's kind and direction.
+    c.t = std::clamp(expected, plan_.row(a).t, plan_.row(b).t);
+    if (a == b) return;
     size_t s = a;
-    while (s + 1 < b && plan_.row(s + 1).t <= t) ++s;
-    seg = std::min(s, plan_.segments() - 1);
-    return t;
+    while (s + 1 < b && plan_.row(s + 1).t <= c.t) ++s;
+    c.seg = std::min(s, plan_.segments() - 1);
+    c.u = 0.0;  // every row of the stop is at the same place
   }
 
   Match match_row(size_t i, const LogRow& r) {
-    const Candidate c = search(r.x, r.y);
+    const Candidate c = search(r.x, r.y, r.t);
     Match m;
-    m.log_row = i;
-    m.segment = c.seg;
-    m.plan_t = plan_time(c, r.t, m.segment);
+    m.u = c.u;
+    m.plan_t = c.t;
+    m.log_row = static_cast<uint32_t>(i);
+    m.segment = static_cast<uint32_t>(c.seg);
     m.progress = c.progress;
-    m.px = c.qx;
-    m.py = c.qy;
-    m.plan_theta = interpolate(plan_.row(c.seg).theta, plan_.row(c.seg + 1).theta, c.u);
-    const double nx = -std::sin(m.plan_theta), ny = std::cos(m.plan_theta);
+    const double theta = interpolate(plan_.row(c.seg).theta, plan_.row(c.seg + 1).theta, c.u);
+    const double nx = -std::sin(theta), ny = std::cos(theta);
     m.cross_track = ((r.x - c.qx) * nx + (r.y - c.qy) * ny) >= 0.0 ? c.dist : -c.dist;
-    m.heading = wrap_angle(r.theta - m.plan_theta);
+    m.heading = wrap_angle(r.theta - theta);
     departed_ = departed_ || c.progress > kDepartMm;
     arrived_ = arrived_ || c.progress >= plan_.length() - kDepartMm;
     m.lag = r.t - m.plan_t;  // the clocks' offset for now; made relative in relative_lag()
     m.timed = departed_ && !arrived_before_;
     arrived_before_ = arrived_;
-    if (departed_) last_offset_ = m.lag;
+    if (!locked_ || !departed_) {
+      start_t_ = locked_ ? start_t_ : m.plan_t;
+      offset_filter_ = m.lag;
+    } else {
+      const double a = std::min(1.0, std::max(0.0, r.t - last_t_) / kLagFilterS);
+      offset_filter_ += a * (m.lag - offset_filter_);
+    }
+    last_t_ = r.t;
     locked_ = true;
     if (c.progress > cursor_) {
       cursor_ = c.progress;
@@ -188,7 +210,8 @@ class Matcher {
   bool locked_ = false, departed_ = false, arrived_ = false, arrived_before_ = false;
   double cursor_ = 0.0;
   size_t cursor_seg_ = 0;
-  double last_offset_ = 0.0;
+  double offset_filter_ = 0.0;  // the clocks' offset, low-passed: log t minus plan t expected
+  double start_t_ = 0.0, last_t_ = 0.0;
   double last_x_ = 0.0, last_y_ = 0.0, last_error_ = 0.0;
 };
 
@@ -206,8 +229,7 @@ MatchOptions::MatchOptions()
       ahead_per_move(kAheadPerMove),
       ahead_per_error(kAheadPerError),
       behind_mm(kBehindMm),
-      progress_weight(kProgressWeight),
-      behind_weight(kBehindWeight) {}
+      time_weight(kTimeWeight) {}
 
 PlanPath::PlanPath(const formats::Trajectory& trajectory, const std::string& path) : rows_(trajectory.rows) {
   if (rows_.size() < 2)

@@ -207,6 +207,48 @@ TEST(DiffKnownAnswers, ReverseAlongTheKerfAndThePlannedStopKeepTheLag) {
   EXPECT_NEAR(r.matches.back().plan_t, plan.rows.back().t, kKnownS);
 }
 
+// A saw-tooth section: teeth 6 mm in and out along one line, each with a 2 s stop at both
+// ends, so every pass lies on the last. The robot keeps time but stops 0.5 mm short of every
+// tip: the nearest point is then on the approach, seconds before the stop it waits at. It
+// must still be matched to the stop, and to the right tooth when it moves on.
+TEST(DiffKnownAnswers, SawToothTeethAreMatchedToTheirOwnPasses) {
+  Trajectory plan;
+  plan.meta = td::synthetic_meta(kFeed, kPlanDt);
+  const double v = 20.0, tooth = 6.0, stop = 2.0;
+  double t = 0.0, x = 0.0;
+  auto add = [&](double vel, int dir) {
+    kerf::formats::TrajectoryRow r;
+    r.t = t;
+    r.x = x;
+    r.v = vel;
+    r.dir = dir;
+    r.kind = 'S';
+    r.section = 4;
+    plan.rows.push_back(r);
+    t += kPlanDt;
+  };
+  add(0.0, 0);
+  for (int k = 0; k < 6; ++k)
+    for (const int dir : {1, -1}) {
+      for (int i = 0; i < static_cast<int>(tooth / (v * kPlanDt)); ++i) {
+        x += dir * v * kPlanDt;
+        add(dir * v, dir);
+      }
+      for (int i = 0; i < static_cast<int>(stop / kPlanDt); ++i) add(0.0, 0);
+    }
+  std::vector<td::SynthRow> rows = follow(plan);
+  for (td::SynthRow& r : rows)
+    if (r.pose.x > tooth - 0.5) r.pose.x = tooth - 0.5;  // short of every tip
+  const DiffResult r = run_diff(plan, log_of(rows));
+  // Matched to the stop at the tip, the robot is 0.5 mm from it; never further.
+  EXPECT_LT(r.overall.cross_track.max, 0.5 + kKnownMm);
+  // The lag is the time the robot is short of the tip by, at most the time to stop there
+  // (1.5 s of filter, see docs/diff.md), never a tooth's (4.6 s).
+  EXPECT_LT(r.overall.along_track.max, 1.5);
+  EXPECT_NEAR(r.matches.back().lag, 0.0, kKnownS);
+  EXPECT_NEAR(r.coverage.reached_mm, 12.0 * tooth, kKnownMm);
+}
+
 TEST(DiffKnownAnswers, RobotThatStopsHalfwayCoversHalfThePlan) {
   const Trajectory plan = td::plan_along(td::circle(200.0), 0.0, 2.0 * M_PI, kFeed, kPlanDt);
   std::vector<td::SynthRow> rows = follow(plan);
