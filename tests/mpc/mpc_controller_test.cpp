@@ -76,6 +76,8 @@ TEST(MpcController, BadConfigurationThrows) {
                std::invalid_argument);
   EXPECT_THROW(MpcController(with([](MpcConfig& c) { c.weights.input = -1.0; })),
                std::invalid_argument);
+  EXPECT_THROW(MpcController(with([](MpcConfig& c) { c.weights.rate = -1.0; })),
+               std::invalid_argument);
   EXPECT_THROW(MpcController(with([](MpcConfig& c) { c.max_iterations = 0; })),
                std::invalid_argument);
 }

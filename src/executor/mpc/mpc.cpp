@@ -50,7 +50,7 @@ void validate(const MpcConfig& c) {
   if (c.max_iterations < 1) throw std::invalid_argument("MpcConfig: max_iterations must be >= 1");
   const MpcWeights& w = c.weights;
   if (!non_negative(w.cross_track) || !non_negative(w.along_track) || !non_negative(w.heading) ||
-      !non_negative(w.input)) {
+      !non_negative(w.input) || !non_negative(w.rate)) {
     throw std::invalid_argument("MpcConfig: weights must be finite and >= 0");
   }
 }
