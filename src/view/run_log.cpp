@@ -15,8 +15,11 @@ namespace kerf::view {
 namespace {
 
 constexpr double kGridCell = 25.0;       // mm: a few segments per cell at the planner's 0.05 s rows
-constexpr double kSameDistance = 1.0;    // mm: a retraced kerf lies this close to the cut it retraces
-constexpr double kSamePass = 2.0;        // s: feet closer in time than this are on one pass
+// Choosing among the visits of one place: a foot's cost is its distance plus this much per
+// second between its time and the previous pose's. Well below the feed (26.6 mm/s), so on one
+// visit the nearest foot wins; a second visit 40 s later costs 20 mm more.
+constexpr double kTimeWeight = 0.5;  // mm per s
+constexpr double kSamePass = 0.5;    // s: feet closer in time than this are on one visit
 constexpr std::string_view kStopped = "# stopped ";  // the run log's last comment
 
 std::vector<std::string> split(const std::string& line) {
@@ -51,13 +54,13 @@ class PathGrid {
     std::vector<Foot> feet;
     for (long reach = 1; reach < kMaxReach && feet.empty(); reach *= 2) feet = feet_within(p, reach);
     if (feet.empty()) return std::nullopt;
-    double best = HUGE_VAL;
-    for (const Foot& f : feet) best = std::min(best, f.distance);
-    // The pass: of the feet nearly as near as the nearest, the one closest in time to the hint.
+    // The pass: near, and near in time to the hint, so a place the path visits twice (a
+    // corner before and after a turn in waste, a retraced kerf) keeps the visit being run.
     const Foot* pass = nullptr;
+    auto cost = [hint](const Foot& f) { return f.distance + kTimeWeight * std::abs(f.t - hint); };
     for (const Foot& f : feet)
-      if (f.distance <= best + kSameDistance && (!pass || std::abs(f.t - hint) < std::abs(pass->t - hint))) pass = &f;
-    // On that pass, the nearest foot (a pose off the path still reads its own time).
+      if (!pass || cost(f) < cost(*pass)) pass = &f;
+    // On that pass, the nearest foot: the time penalty must not bias where on it the pose is.
     const Foot* pick = pass;
     for (const Foot& f : feet)
       if (std::abs(f.t - pass->t) <= kSamePass && f.distance < pick->distance) pick = &f;

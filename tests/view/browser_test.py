@@ -39,6 +39,7 @@ COLOUR_QUORUM = 0.5  # share of them that must show the section's colour (marks 
 HOVER_SECTIONS = 4  # sections hovered per page (the longest of each type first)
 SLIDER_TIMES = 9  # times checked per page
 WHEEL_TRIES = 6  # wheel zooms towards a section too small to hover at the fitted zoom
+RUN_TIME_SCALE = 4  # the real run's clock: disc.obj's 36 s plan in about 9 s
 PLAY_WAIT_S = 0.6  # playing this long at 10x must move the slider on
 WHEEL_DELTA = 400  # per try: the page zooms by exp(400 * 0.0015), about 1.8 times
 WINDOW = (1400, 900)
@@ -510,12 +511,69 @@ def main():
             check_page(d, out, "cardioid.view", colours, fails, expect_run=True)
             check_controls(d, json.load(open(os.path.join(out, "cardioid.plan.json"))), fails, "cardioid.view")
         check_without_trajectory(d, a.kerf, samples, os.path.join(out, "notraj"), fails)
+        check_real_run(d, a.kerf, out, colours, fails)
         print("browser_test: %s" % ("PASS" if not fails.items else "%d FAILURES" % len(fails.items)))
         return 0 if not fails.items else 1
     finally:
         d.quit()
         if not a.keep:
             shutil.rmtree(out, ignore_errors=True)
+
+
+def read_log(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return rows
+
+
+def marker_at(d, element_id):
+    m = re.match(r"translate\(([-0-9.e]+) ([-0-9.e]+)\)", d.find_element("id", element_id).get_attribute("transform"))
+    return float(m.group(1)), -float(m.group(2))
+
+
+def check_real_run(d, kerf, out, colours, fails):
+    """A real run: kerf-run --sim drives kerf-sim through disc.obj's plan; both logs overlaid."""
+    run_exe = os.path.join(os.path.dirname(kerf), "kerf-run")
+    if not (os.path.exists(run_exe) and os.path.exists(os.path.join(os.path.dirname(kerf), "kerf-sim"))):
+        print("  (no kerf-run and kerf-sim beside kerf: the real run is not checked)")
+        return
+    log = os.path.join(out, "disc.log.csv")
+    r = subprocess.run([run_exe, os.path.join(out, "disc.traj.csv"), "--log", log, "--sim", "--time-scale", str(RUN_TIME_SCALE)],
+                       capture_output=True, text=True, timeout=120)
+    truth = os.path.join(out, "disc.truth.csv")
+    # A run that stopped early (status 1) still leaves its log, and the viewer must show it.
+    if not fails.check(r.returncode in (0, 1) and os.path.exists(log) and len(read_log(log)) >= 2,
+                       "kerf-run --sim left no log: %s" % r.stderr[-400:]):
+        return
+    rows = read_log(log)
+    print("  real run: %s" % (r.stderr.strip().splitlines() or ["?"])[-2 if r.returncode else -1][:150], flush=True)
+    for which, path in (("run", log), ("truth", truth)):
+        if not os.path.exists(path):
+            print("  (kerf-run wrote no %s: not checked)" % path)
+            continue
+        page = os.path.join(out, "disc.%s.html" % which)
+        v = subprocess.run([kerf, "view", os.path.join(out, "disc.plan.json"), "--run", path, "-o", page], capture_output=True, text=True)
+        if not fails.check(v.returncode == 0, "kerf view --run %s: %s" % (path, v.stderr)):
+            continue
+        name = "disc.obj, %s log" % which
+        fails.check(open_page(d, page), "%s: the page never became ready" % name)
+        check_console(d, fails, name)
+        duration = d.execute_script("return kerfView.duration")
+        worst = 0.0
+        for k in range(SLIDER_TIMES):
+            t = d.execute_script("kerfView.setTime(arguments[0]); return kerfView.time()", duration * (k + 0.5) / SLIDER_TIMES)
+            rx, ry = marker_at(d, "robot")
+            if which == "run":  # the row tracking plan time t, from the whole log
+                tracked = [q for q in rows if float(q["progress"]) <= t] or rows[:1]
+                ex, ey = float(tracked[-1]["x"]), float(tracked[-1]["y"])
+                err = math.hypot(rx - ex, ry - ey)
+            else:  # on the logged path
+                pts = [(float(q["x"]), float(q["y"])) for q in read_log(path)]
+                err = min(math.hypot(rx - x, ry - y) for x, y in pts)
+            worst = max(worst, err)
+        fails.check(worst <= BLADE_TOLERANCE_MM, "%s: the robot is drawn %.3f mm from its logged pose" % (name, worst))
+        fails.check(d.execute_script("return document.querySelectorAll('#worst li').length") >= 1, "%s: no worst spots" % name)
+        print("  %-22s robot within %.3f mm of the log" % (name, worst), flush=True)
 
 
 def check_without_trajectory(d, kerf, samples, out, fails):

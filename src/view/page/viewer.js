@@ -251,6 +251,8 @@
       '<label><input type="checkbox" id="show-run" checked> show the run</label>';
     robotMark = bladeMark("#0a7", "robot");
     refMark = bladeMark("#555", "reference");
+    robotMark.el.id = "robot";
+    refMark.el.id = "reference";
     document.getElementById("show-run").addEventListener("change", function (e) {
       const show = e.target.checked ? "" : "none";
       for (const g of [layers.run, robotMark.el, refMark.el]) g.style.display = show;
