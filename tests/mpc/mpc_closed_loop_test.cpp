@@ -1,12 +1,14 @@
 // Closed loop on the ideal model, in process: the test moves the robot itself (exact arcs,
 // tests/mpc/reference_paths.hpp), the controller sees the true pose and its u[0] is applied
-// for one step. Checks convergence onto a line, a circle and a retraced kerf, and the blade's
-// constraints on every command.
+// for one step. Checks convergence onto a line, a circle (also one at exactly Rmin) and a
+// retraced kerf, the blade's constraints on every command, and that pose noise does not
+// make the commands chatter.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 
 #include "executor/mpc/mpc.hpp"
 #include "tests/mpc/reference_paths.hpp"
@@ -22,8 +24,7 @@ using executor::MpcStatus;
 // exactly, so only rounding remains.
 constexpr double kCurvatureSlack = 1e-6;
 // The required accuracy once settled (mm), and how long the controller has to get there
-// from 5 mm off (s): at 26.6 mm/s, 4 s is about 106 mm of travel, under one wheel base of
-// turning radius per mm of error.
+// from 5 mm off (s): "within a few seconds"; at 26.6 mm/s, 4 s is about 106 mm of travel.
 constexpr double kSettledMm = 0.5;
 constexpr double kSettleS = 4.0;
 
@@ -32,8 +33,7 @@ struct LoopStats {
   int failed = 0;
 };
 
-// Checks the constraints of the command `u` in motion `m`; returns false (and records a test
-// failure) if one is broken.
+// Records a test failure for each limit the command `u` breaks in motion `m`.
 void expect_allowed(const WheelSpeeds& u, Motion m, const MpcConfig& c, double t) {
   const double v = 0.5 * (u.left + u.right);
   const double w = (u.right - u.left) / c.wheel_base;
@@ -141,6 +141,42 @@ TEST(MpcClosedLoop, FollowsACircleAtExactlyRmin) {
                [&](const Pose2& p) { return std::hypot(p.x, p.y) - config.rmin; }, config);
   EXPECT_EQ(s.failed, 0);
   EXPECT_LT(s.worst_after_settle, kSettledMm);
+}
+
+TEST(MpcClosedLoop, PoseNoiseDoesNotMakeTheCommandsChatter) {
+  // kerf-sim's pose noise: 1 mm on x and y, 0.005 rad on the heading. With the default
+  // weights the commands change by about 2 mm/s rms from one period to the next (both
+  // wheels together) and the true cross-track error stays near 0.15 mm rms; without the
+  // rate weight it is about 20 mm/s. The bounds leave room for other seeds.
+  constexpr double kSigmaXyMm = 1.0, kSigmaTheta = 0.005;
+  constexpr double kMaxChangeRmsMmS = 4.0, kMaxErrorRmsMm = 0.3;
+  const MpcConfig config;
+  MpcController mpc(config);
+  const Path path = line_path();
+  std::mt19937 rng(42u);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Pose2 pose{0.0, 0.0, 0.0};
+  WheelSpeeds last = path.ff(0.0);
+  double change2 = 0.0, error2 = 0.0;
+  int counted = 0;
+  for (int i = 0; i < 300; ++i) {  // 15 s
+    const double t = i * config.step;
+    const Pose2 seen{pose.x + kSigmaXyMm * noise(rng), pose.y + kSigmaXyMm * noise(rng),
+                     pose.theta + kSigmaTheta * noise(rng)};
+    const auto result = mpc.solve(seen, horizon(path, t, config.horizon, config.step));
+    ASSERT_EQ(result.status, MpcStatus::Solved) << "t " << t;
+    const WheelSpeeds u = result.u[0];
+    pose = step_exact(pose, u, config.step);
+    if (t >= kSettleS) {
+      const double dl = u.left - last.left, dr = u.right - last.right;
+      change2 += dl * dl + dr * dr;
+      error2 += pose.y * pose.y;
+      ++counted;
+    }
+    last = u;
+  }
+  EXPECT_LT(std::sqrt(change2 / counted), kMaxChangeRmsMmS);
+  EXPECT_LT(std::sqrt(error2 / counted), kMaxErrorRmsMm);
 }
 
 TEST(MpcClosedLoop, TracksARetracedKerf) {
