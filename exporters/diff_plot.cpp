@@ -28,6 +28,9 @@ constexpr double kChartsBottom = 566.0;
 constexpr double kChartGap = 14.0;
 constexpr double kMapPad = 30.0;      // room for the worst-spot marks around the paths
 constexpr double kMinStep = 0.3;      // thin page polylines to this step: size follows the page
+// ... and to no more steps than this per path: a 14-hour run goes round its sheet many
+// times, and the page shows the last pass on top anyway, so the file stays a few MB.
+constexpr double kMaxPathSteps = 12000.0;
 constexpr int kColourBins = 32;       // the actual path changes colour in this many steps
 constexpr double kPlanWidth = 0.9;
 constexpr double kActualWidth = 1.5;
@@ -81,12 +84,16 @@ void stroke(cairo_t* cr, const std::vector<Pt>& page, Rgb c, double width) {
   cairo_stroke(cr);
 }
 
+// The thinning step for a path of this page length, pt.
+double step_for(double page_length) { return std::max(kMinStep, page_length / kMaxPathSteps); }
+
 // The planned path, thin grey, as the report draws the target curve.
 void draw_plan(cairo_t* cr, const diff::PlanPath& plan, const Xform& t) {
+  const double step = step_for(plan.length() * t.scale);
   std::vector<Pt> page;
   for (const auto& r : plan.rows()) {
     const Pt q = t(r.x, r.y);
-    if (page.empty() || dist(q, page.back()) >= kMinStep) page.push_back(q);
+    if (page.empty() || dist(q, page.back()) >= step) page.push_back(q);
   }
   const auto& last = plan.rows().back();
   page.push_back(t(last.x, last.y));
@@ -101,6 +108,13 @@ int colour_bin(double e, double scale) {
 // page step takes the largest error of the rows it thins away, so peaks keep their colour.
 void draw_actual(cairo_t* cr, const DiffPlotInput& in, const Xform& t, double scale) {
   const auto& matches = in.result.matches;
+  double length = 0.0;
+  for (size_t i = 1; i < matches.size(); ++i) {
+    const auto& a = in.log.rows[matches[i - 1].log_row];
+    const auto& b = in.log.rows[matches[i].log_row];
+    length += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  const double step = step_for(length * t.scale);
   std::vector<Pt> piece;
   int bin = -1;
   double pending = 0.0;
@@ -118,7 +132,7 @@ void draw_actual(cairo_t* cr, const DiffPlotInput& in, const Xform& t, double sc
     }
     last_row = m.log_row;
     pending = std::max(pending, std::abs(m.cross_track));
-    if (!piece.empty() && dist(q, piece.back()) < kMinStep) continue;
+    if (!piece.empty() && dist(q, piece.back()) < step) continue;
     const int b = colour_bin(pending, scale);
     pending = 0.0;
     if (b != bin && !piece.empty()) {

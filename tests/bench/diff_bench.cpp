@@ -38,7 +38,8 @@ struct Data {
 const Data& data() {
   static const Data d = [] {
     Data out;
-    const double length = kFeed * kPlanDt * static_cast<double>(kPlanRows - 1);
+    // Half a step past kPlanRows - 1 steps, so rounding cannot add or drop a row.
+    const double length = kFeed * kPlanDt * (static_cast<double>(kPlanRows) - 0.5);
     out.plan = td::plan_along(td::circle(kRadius), 0.0, length / kRadius, kFeed, kPlanDt);
     const double duration = out.plan.rows.back().t;
     std::mt19937 rng(7);

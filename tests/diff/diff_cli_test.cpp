@@ -133,9 +133,16 @@ TEST(DiffCli, BadInputIsStatusOneAndClobbersNothing) {
   const auto swapped = kerf(c.log + " " + c.plan);
   EXPECT_EQ(swapped.status, 1);
   EXPECT_NE(swapped.out.find(c.log + ": line 1:"), std::string::npos) << swapped.out;
+  // A log with its header and no row: nothing to compare is bad input, and no plot.
+  const fs::path empty = c.dir / "empty.truth.csv";
+  std::ofstream(empty) << "t,x,y,theta,ul,ur,ul_cmd,ur_cmd,mode\n";
+  const auto none = kerf(c.plan + " " + empty.string() + " -o " + plot.string());
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.out.find("no row with a pose"), std::string::npos) << none.out;
+  EXPECT_EQ(slurp(plot), "old");
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(c.dir.path())) files += e.is_regular_file() ? 1 : 0;
-  EXPECT_EQ(files, 3u);  // plan, log, the old plot: no temporary left behind
+  EXPECT_EQ(files, 4u);  // plan, log, the empty log, the old plot: no temporary left behind
 }
 
 TEST(DiffCli, ATruncatedLogIsReadWithAWarning) {
