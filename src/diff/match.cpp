@@ -20,9 +20,9 @@ constexpr double kAheadPerError = 2.0;   // the nearest point slides along a ben
 constexpr double kBehindMm = 10.0;
 // Where passes of the plan lie on each other (a reverse move on its own kerf, the teeth of a
 // saw-tooth section, a stop) the place does not tell them apart, but the time does: a
-// candidate pays this many mm per s its plan time is away from the one the last row's lag
-// predicts. Saw-tooth passes over one spot are seconds apart, so 1 mm/s outweighs pose noise
-// (about 1 mm), and a robot whose lag really changes pays it only for a row or two.
+// candidate pays this many mm per s its plan time is away from the one the run's lag
+// predicts (below). Saw-tooth passes over one spot are seconds apart, so 1 mm/s outweighs
+// pose noise (about 1 mm), while passes far apart in place are told apart by place alone.
 constexpr double kTimeWeight = 1.0;
 // The expected plan time follows the run's lag through a low-pass filter of this time
 // constant: a robot that really falls behind is followed within seconds, while a match stuck
@@ -97,6 +97,8 @@ class Matcher {
     while (hi + 1 < plan_.segments() && plan_.travel(hi + 1) <= cursor_ + ahead) ++hi;
     Candidate best;
     for (size_t s = lo; s <= hi; ++s) {
+      // The rows of a stop are one candidate: take its first segment, skip the rest.
+      if (s > lo && plan_.travel(s + 1) - plan_.travel(s) <= kStillMm && plan_.still_from(s) < s) continue;
       Candidate c = project(plan_, s, x, y);
       timed(c, expected);
       c.score = c.dist + o_.time_weight * std::abs(c.t - expected);
@@ -141,9 +143,13 @@ class Matcher {
     const size_t a = plan_.still_from(k), b = plan_.still_to(k);
     c.t = std::clamp(expected, plan_.row(a).t, plan_.row(b).t);
     if (a == b) return;
-    size_t s = a;
-    while (s + 1 < b && plan_.row(s + 1).t <= c.t) ++s;
-    c.seg = std::min(s, plan_.segments() - 1);
+    // The last row of the stop at or before t (binary: a program stop may be minutes long).
+    size_t lo = a, hi = b;
+    while (hi - lo > 1) {
+      const size_t mid = lo + (hi - lo) / 2;
+      (plan_.row(mid).t <= c.t ? lo : hi) = mid;
+    }
+    c.seg = std::min(lo, plan_.segments() - 1);
     c.u = 0.0;  // every row of the stop is at the same place
   }
 
