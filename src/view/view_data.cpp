@@ -21,6 +21,9 @@ constexpr double kMinStop = 0.1;  // s
 // Run-log display tolerances: below the colour scale's resolution and a pixel.
 constexpr double kRunPositionTolerance = 0.05;  // mm
 constexpr double kRunCrossTrackTolerance = 0.1;  // mm
+// The page places the robot by plan time, interpolating kept rows by `progress`: at 26.6 mm/s
+// this is 0.13 mm of the pose.
+constexpr double kRunProgressTolerance = 0.005;  // s
 
 double length_of(const Polyline& p) {
   double s = 0.0;
@@ -124,7 +127,7 @@ std::vector<RunSample> decimate_run(const std::vector<RunSample>& samples) {
   }
   const std::vector<Channel> channels{{&x, kRunPositionTolerance}, {&y, kRunPositionTolerance},
                                       {&xr, kRunPositionTolerance}, {&yr, kRunPositionTolerance},
-                                      {&e, kRunCrossTrackTolerance}};
+                                      {&e, kRunCrossTrackTolerance}, {&p, kRunProgressTolerance}};
   std::vector<RunSample> out;
   for (size_t i : decimate(t, channels, forced)) out.push_back(samples[i]);
   return out;

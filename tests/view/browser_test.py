@@ -526,6 +526,16 @@ def read_log(path):
     return rows
 
 
+def pose_at_progress(rows, t):
+    """A kerf-run log's pose at plan time t: interpolated by `progress` between the rows either side."""
+    p = [float(q["progress"]) for q in rows]
+    i = max(0, bisect.bisect_right(p, t) - 1)
+    j = min(i + 1, len(rows) - 1)
+    u = min(1.0, (t - p[i]) / (p[j] - p[i])) if p[j] > p[i] and t > p[i] else 0.0
+    x0, y0, x1, y1 = (float(rows[k][c]) for k, c in ((i, "x"), (i, "y"), (j, "x"), (j, "y")))
+    return x0 + u * (x1 - x0), y0 + u * (y1 - y0)
+
+
 def marker_at(d, element_id):
     m = re.match(r"translate\(([-0-9.e]+) ([-0-9.e]+)\)", d.find_element("id", element_id).get_attribute("transform"))
     return float(m.group(1)), -float(m.group(2))
@@ -563,9 +573,8 @@ def check_real_run(d, kerf, out, colours, fails):
         for k in range(SLIDER_TIMES):
             t = d.execute_script("kerfView.setTime(arguments[0]); return kerfView.time()", duration * (k + 0.5) / SLIDER_TIMES)
             rx, ry = marker_at(d, "robot")
-            if which == "run":  # the row tracking plan time t, from the whole log
-                tracked = [q for q in rows if float(q["progress"]) <= t] or rows[:1]
-                ex, ey = float(tracked[-1]["x"]), float(tracked[-1]["y"])
+            if which == "run":  # the logged pose at plan time t, from every row of the log
+                ex, ey = pose_at_progress(rows, t)
                 err = math.hypot(rx - ex, ry - ey)
             else:  # on the logged path
                 pts = [(float(q["x"]), float(q["y"])) for q in read_log(path)]

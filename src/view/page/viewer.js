@@ -13,6 +13,7 @@
   const ORDER_OFFSET_PX = 17; // order numbers sit this far off the curve, in the waste
   const STEP_S = 1; // arrow keys step the slider by this much (shift: ten times)
   const ERROR_BINS = 8; // colours of the cross-track scale
+  const WORST_ZOOM_MM = 50; // a worst spot is shown with this much around it
 
   const data = JSON.parse(document.getElementById("kerf-data").textContent);
   const pal = data.palette;
@@ -232,6 +233,20 @@
     let worst = 0;
     for (const e of run.e) worst = Math.max(worst, Math.abs(e));
     const top = worst > 0 ? worst : 1;
+    drawRunPath(top);
+    drawRunScale(top);
+    robotMark = bladeMark("#0a7", "robot");
+    refMark = bladeMark("#555", "reference");
+    robotMark.el.id = "robot";
+    refMark.el.id = "reference";
+    document.getElementById("show-run").addEventListener("change", function (e) {
+      const show = e.target.checked ? "" : "none";
+      for (const g of [layers.run, robotMark.el, refMark.el]) g.style.display = show;
+    });
+    listWorst();
+  }
+  // The logged path, one path per stretch in one colour bin of |cross-track|.
+  function drawRunPath(top) {
     const bin = function (i) { return Math.min(ERROR_BINS - 1, Math.floor(Math.abs(run.e[i]) / top * ERROR_BINS)); };
     let a = 0;
     for (let i = 1; i <= run.t.length; i++) {
@@ -242,6 +257,8 @@
       el("path", { d: pathData(flat, false), class: "runseg", stroke: errorColour(bin(a)) }, layers.run);
       a = i;
     }
+  }
+  function drawRunScale(top) {
     const box = document.getElementById("runscale");
     box.hidden = false;
     let ramp = "";
@@ -249,26 +266,29 @@
     box.innerHTML = "<div>" + run.kind + ": |cross-track| mm</div><div class=ramp>" + ramp + "</div><div class=ends><span>0</span><span>" +
       (top / 2).toFixed(1) + "</span><span>" + top.toFixed(1) + "</span></div>" +
       '<label><input type="checkbox" id="show-run" checked> show the run</label>';
-    robotMark = bladeMark("#0a7", "robot");
-    refMark = bladeMark("#555", "reference");
-    robotMark.el.id = "robot";
-    refMark.el.id = "reference";
-    document.getElementById("show-run").addEventListener("change", function (e) {
-      const show = e.target.checked ? "" : "none";
-      for (const g of [layers.run, robotMark.el, refMark.el]) g.style.display = show;
-    });
+  }
+  function listWorst() {
     const list = document.getElementById("worst");
     document.getElementById("worst-box").hidden = false;
     run.worst.forEach(function (w) {
       const li = document.createElement("li");
       li.textContent = (w.e >= 0 ? "+" : "") + w.e.toFixed(1) + " mm at t " + timeText(w.progress) + " " + pointText([w.x, w.y]);
-      li.onclick = function () { setTime(w.progress); zoomTo({ x0: w.x - 50, x1: w.x + 50, y0: w.y - 50, y1: w.y + 50 }); };
+      li.onclick = function () {
+        setTime(w.progress);
+        zoomTo({ x0: w.x - WORST_ZOOM_MM, x1: w.x + WORST_ZOOM_MM, y0: w.y - WORST_ZOOM_MM, y1: w.y + WORST_ZOOM_MM });
+      };
       list.appendChild(li);
     });
   }
-  function runAt(t) { // the first logged row tracking plan time t
-    const i = upperIndex(run.p, t);
-    return i;
+  // The logged pose at plan time t: between the rows tracking the plan times either side.
+  function runPoseAt(t) {
+    const i = upperIndex(run.p, t), j = Math.min(i + 1, run.p.length - 1);
+    const span = run.p[j] - run.p[i];
+    const u = span > 0 && t > run.p[i] ? Math.min(1, (t - run.p[i]) / span) : 0;
+    const lerp = function (c) { return c[i] + u * (c[j] - c[i]); };
+    const pose = { i: i, x: lerp(run.x), y: lerp(run.y), th: lerp(run.th), t: lerp(run.t), e: lerp(run.e) };
+    if (run.has_ref) { pose.xr = lerp(run.xr); pose.yr = lerp(run.yr); pose.thr = lerp(run.thr); }
+    return pose;
   }
 
   // ---------- the blade ----------
@@ -357,7 +377,8 @@
     gesture = null;
     moved = false;
   });
-  svg.addEventListener("pointermove", function (e) {
+  // One pointer pans; two pinch: zoom about their midpoint and follow it.
+  function onPointerMove(e) {
     if (!pointers.has(e.pointerId)) return;
     const before = Array.from(pointers.values());
     pointers.set(e.pointerId, local(e));
@@ -369,7 +390,7 @@
       view.cx -= dx / view.scale;
       view.cy -= dy / view.scale;
       applyView();
-    } else if (after.length === 2) { // pinch: zoom about the midpoint and follow it
+    } else if (after.length === 2) {
       moved = true;
       const d0 = Math.hypot(before[0].x - before[1].x, before[0].y - before[1].y);
       const d1 = Math.hypot(after[0].x - after[1].x, after[0].y - after[1].y);
@@ -379,7 +400,8 @@
       view.cy -= (m1.y - m0.y) / view.scale;
       if (d0 > 0 && d1 > 0) zoomAt(m1.x, m1.y, d1 / d0); else applyView();
     }
-  });
+  }
+  svg.addEventListener("pointermove", onPointerMove);
   function pointerEnd(e) {
     pointers.delete(e.pointerId);
     if (!pointers.size) svg.classList.remove("dragging");
@@ -513,23 +535,29 @@
     const p = poseAt(time);
     blade.x = p.x; blade.y = p.y; blade.rot = p.th;
     placeMark(blade, 1 / view.scale);
+    let text = bladeText(p);
+    if (run && run.t.length) text += "\n" + placeRun(p);
+    document.getElementById("readout").textContent = text;
+    document.getElementById("clock").textContent = timeText(time) + " / " + timeText(duration);
+  }
+  // t, speed, section and state (with the stop or dwell under way) of the blade at pose p.
+  function bladeText(p) {
     const stop = stopAt(time);
     let state = p.dir > 0 ? "cutting forward" : p.dir < 0 ? "reversing" : "stopped";
     if (p.kind === "L" && p.dir !== 0) state = "linking";
     if (stop) state = (stop.reversal ? "dwell before reversing" : "stopped") + " (" + timeText(stop.t1 - stop.t0) + ")";
     const sec = p.sec >= 0 ? "section " + p.sec + " " + TYPE_NAMES[p.kind] : "link (section -1)";
-    let text = "t " + time.toFixed(2) + " s\nspeed " + Math.abs(p.v).toFixed(1) + " mm/s\n" + sec + "\n" + state;
-    if (run && run.t.length) {
-      const i = runAt(time);
-      robotMark.x = run.x[i]; robotMark.y = run.y[i]; robotMark.rot = run.th[i];
-      if (run.has_ref) { refMark.x = run.xr[i]; refMark.y = run.yr[i]; refMark.rot = run.thr[i]; }
-      else { refMark.x = p.x; refMark.y = p.y; refMark.rot = p.th; }
-      placeMark(robotMark, 1 / view.scale);
-      placeMark(refMark, 1 / view.scale);
-      text += "\nrun t " + run.t[i].toFixed(2) + " s, " + run.statuses[run.st[i]] + "\ncross-track " + run.e[i].toFixed(2) + " mm";
-    }
-    document.getElementById("readout").textContent = text;
-    document.getElementById("clock").textContent = timeText(time) + " / " + timeText(duration);
+    return "t " + time.toFixed(2) + " s\nspeed " + Math.abs(p.v).toFixed(1) + " mm/s\n" + sec + "\n" + state;
+  }
+  // The robot and its reference at the logged row tracking the slider's time.
+  function placeRun(p) {
+    const r = runPoseAt(time);
+    robotMark.x = r.x; robotMark.y = r.y; robotMark.rot = r.th;
+    if (run.has_ref) { refMark.x = r.xr; refMark.y = r.yr; refMark.rot = r.thr; }
+    else { refMark.x = p.x; refMark.y = p.y; refMark.rot = p.th; }
+    placeMark(robotMark, 1 / view.scale);
+    placeMark(refMark, 1 / view.scale);
+    return "run t " + r.t.toFixed(2) + " s, " + run.statuses[run.st[r.i]] + "\ncross-track " + r.e.toFixed(2) + " mm";
   }
   let lastFrame = 0;
   function frame(now) {
