@@ -1,9 +1,11 @@
 // kerf view on a 10^5-row trajectory: the time to decimate and write the page, and its size
 // (counter "page_MB", which the issue bounds at 5 MB). The time to be interactive in the
-// browser is measured by tests/view/browser_test.py --bench.
+// browser is measured by tests/view/browser_test.py --bench; with KERF_VIEW_BENCH_PAGE=FILE
+// set, this benchmark also writes its page there, for `browser_test.py --bench --page FILE`.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "view/view.hpp"
 
@@ -57,6 +59,7 @@ void BM_ViewPage100k(benchmark::State& state) {
     bytes = html.size();
     benchmark::DoNotOptimize(html.data());
   }
+  if (const char* page = std::getenv("KERF_VIEW_BENCH_PAGE")) kerf::view::write_view(probe, page);
   state.counters["page_MB"] = static_cast<double>(bytes) / 1e6;
   state.counters["rows_kept"] = static_cast<double>(probe.rows.size());
 }

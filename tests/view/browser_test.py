@@ -14,7 +14,7 @@ Exit 0 pass, 1 fail, 77 skip (no browser here; ctest reports it as skipped).
 
   browser_test.py --kerf BUILD/src/cli/kerf [--samples DIR] [--keep DIR]
   browser_test.py --kerf ... --screenshot OUT.png SAMPLE   (the docs' picture)
-  browser_test.py --kerf ... --bench                        (10^5-row page: size, load time)
+  browser_test.py --kerf ... --bench [--page PAGE]          (10^5-row page: size, load time)
 """
 import argparse
 import base64
@@ -39,6 +39,7 @@ COLOUR_QUORUM = 0.5  # share of them that must show the section's colour (marks 
 HOVER_SECTIONS = 4  # sections hovered per page (the longest of each type first)
 SLIDER_TIMES = 9  # times checked per page
 WHEEL_TRIES = 6  # wheel zooms towards a section too small to hover at the fitted zoom
+BENCH_LOADS = 3  # --bench loads the page this many times (the first pays for warming the browser)
 RUN_TIME_SCALE = 4  # the real run's clock: disc.obj's 36 s plan in about 9 s
 PLAY_WAIT_S = 0.6  # playing this long at 10x must move the slider on
 WHEEL_DELTA = 400  # per try: the page zooms by exp(400 * 0.0015), about 1.8 times
@@ -451,12 +452,18 @@ def check_page(d, out, stem, colours, fails, expect_run=False, label=None):
           (name, load, os.path.getsize(html), len(plan["sections"]), n, len(plan["links"]), worst), flush=True)
 
 
-def bench(d, kerf, samples_dir, out):
-    """The issue's size and load-time figures for a 10^5-row trajectory (not a pass/fail test)."""
-    r = subprocess.run([kerf, "plan", "-q", "--dt", "0.0035", "--formats", "traj,json,html", "-o", out,
-                        os.path.join(samples_dir, "cardioid.svg")], capture_output=True, text=True)
-    html = os.path.join(out, "cardioid.html")
-    rows = sum(1 for line in open(os.path.join(out, "cardioid.traj.csv")) if line[0].isdigit())
+def bench(d, kerf, samples_dir, out, page=None):
+    """The issue's size and load-time figures for a 10^5-row trajectory (not a pass/fail test):
+    cardioid.svg planned at --dt 0.0035 s, or a page given (e.g. the one kerf_bench writes)."""
+    if page:
+        html, r = page, subprocess.CompletedProcess([], 0)
+        summary = json.loads(re.search(r'id="kerf-data">(.*?)</script>', open(html).read(), re.S).group(1))["summary"]
+        rows = summary["rows"]
+    else:
+        r = subprocess.run([kerf, "plan", "-q", "--dt", "0.0035", "--formats", "traj,json,html", "-o", out,
+                            os.path.join(samples_dir, "cardioid.svg")], capture_output=True, text=True)
+        html = os.path.join(out, "cardioid.html")
+        rows = sum(1 for line in open(os.path.join(out, "cardioid.traj.csv")) if line[0].isdigit())
     t0 = time.time()
     ready = open_page(d, html)
     wall = time.time() - t0
@@ -481,6 +488,7 @@ def main():
     ap.add_argument("--keep", help="write the pages here and keep them")
     ap.add_argument("--screenshot", nargs=2, metavar=("OUT_PNG", "SAMPLE"))
     ap.add_argument("--bench", action="store_true")
+    ap.add_argument("--page", help="with --bench: time this page instead of planning one")
     a = ap.parse_args()
     samples = a.samples or os.path.join(a.source, "samples")
     found, why = find_browser()
@@ -492,7 +500,8 @@ def main():
     d = start_browser(*found)
     try:
         if a.bench:
-            bench(d, a.kerf, samples, out)
+            for _ in range(BENCH_LOADS):
+                bench(d, a.kerf, samples, out, a.page)
             return 0
         if a.screenshot:
             return screenshot(d, a, out)
