@@ -39,6 +39,15 @@ constexpr double kFigureSize = 7.3;
 constexpr double kSpotRing = 6.0;     // worst-spot discs, pt
 constexpr double kSpotLead = 15.0;    // how far a disc sits from its spot
 constexpr double kDegPerRad = 180.0 / M_PI;
+// Text sizes (pt), as the plan report's: title, subtitle, marks, scales.
+constexpr double kTitleText = 14.0;
+constexpr double kSubtitleText = 8.0;
+constexpr double kMarkText = 7.0;
+constexpr double kScaleText = 6.5;
+// Line widths (pt): frames, series, and reference series (dashed) under them.
+constexpr double kHairline = 0.5;
+constexpr double kSeriesWidth = 0.7;
+constexpr double kReferenceWidth = 0.6;
 
 struct Xform {
   double scale = 1.0, x0 = 0.0, y0 = 0.0;
@@ -155,10 +164,10 @@ void colour_bar(cairo_t* cr, double scale) {
     cairo_fill(cr);
   }
   colour(cr, kGrey);
-  cairo_set_line_width(cr, 0.5);
+  cairo_set_line_width(cr, kHairline);
   cairo_rectangle(cr, x, y, w, h);
   cairo_stroke(cr);
-  font(cr, 6.5);
+  font(cr, kScaleText);
   for (int i = 0; i <= 4; ++i) {
     const double v = scale * i / 4;
     text(cr, x + w * i / 4, y + h + 8.0, fmt(scale >= 10.0 ? "%.0f" : scale >= 1.0 ? "%.1f" : "%.2f", v), kGrey,
@@ -179,7 +188,7 @@ void scale_bar(cairo_t* cr, const Xform& t) {
   cairo_line_to(cr, x + w, y + 4.0);
   cairo_line_to(cr, x + w, y);
   cairo_stroke(cr);
-  font(cr, 6.5);
+  font(cr, kScaleText);
   text(cr, x + w + 5.0, y + 5.0, len >= 1000.0 ? fmt("%g m", len / 1000.0) : fmt("%g mm", len), kBlack);
 }
 
@@ -204,11 +213,11 @@ void draw_worst(cairo_t* cr, const DiffPlotInput& in, const Xform& t) {
     colour(cr, kSpot);
     cairo_set_line_width(cr, 1.2);
     cairo_stroke(cr);
-    font(cr, 7.0, true);
+    font(cr, kMarkText, true);
     text(cr, d.x, d.y + 2.5, std::to_string(i + 1), kSpot, Align::Centre);
     // The size beside a disc above or below its spot, under one left or right of it, so it
     // stays inside the map.
-    font(cr, 6.5);
+    font(cr, kScaleText);
     const std::string size = fmt("%.1f mm", std::abs(w.cross_track));
     if (std::abs(ux) > std::abs(uy))
       label(cr, d.x, d.y + kSpotRing + 8.0, size, kSpot, Align::Centre);
@@ -223,13 +232,13 @@ std::string base_name(const std::string& path) {
 }
 
 void header(cairo_t* cr, const DiffPlotInput& in) {
-  font(cr, 14.0, true);
+  font(cr, kTitleText, true);
   text(cr, kMargin, 30.0, "kerf diff", kBlack);
-  font(cr, 8.0);
+  font(cr, kSubtitleText);
   const std::string kind = in.source.log_kind == diff::LogKind::Run ? "kerf-run log" : "kerf-sim truth log";
   text(cr, kMargin, 44.0,
        base_name(in.source.log_file) + " (" + kind + ") against the plan " + base_name(in.source.plan_file), kGrey);
-  font(cr, 7.0);
+  font(cr, kMarkText);
   text(cr, kMap.x + kMap.w, 44.0, "grey: planned path    colour: logged path", kGrey, Align::Right);
 }
 
@@ -322,7 +331,7 @@ Chart error_chart(const DiffPlotInput& in) {
     const auto& row = in.log.rows[m.log_row];
     return std::hypot(row.x - radial->circle.cx, row.y - radial->circle.cy) - radial->circle.radius;
   };
-  Series e{{}, radial ? kPurple : kGrey, 0.7, false, ""};
+  Series e{{}, radial ? kPurple : kGrey, kSeriesWidth, false, ""};
   for (const auto& m : in.result.matches) e.points.push_back({in.log.rows[m.log_row].t, error_of(m)});
   c.series.push_back(std::move(e));
   for (size_t i = 0; i < in.result.worst.size(); ++i) {
@@ -338,8 +347,10 @@ Chart wheel_chart(const DiffPlotInput& in) {
   const bool run = in.source.log_kind == diff::LogKind::Run;
   Chart c{run ? "Wheel speeds: feed-forward against commanded (mm/s)" : "Wheel speeds: commanded against actual (mm/s)",
           "time (s)", {}, {}, false, "no wheel speeds in this log"};
-  Series lref{{}, kBlue, 0.6, true, run ? "left ff" : "left cmd"}, l{{}, kBlue, 0.7, false, run ? "left cmd" : "left"};
-  Series rref{{}, kPink, 0.6, true, run ? "right ff" : "right cmd"}, r{{}, kPink, 0.7, false, run ? "right cmd" : "right"};
+  Series lref{{}, kBlue, kReferenceWidth, true, run ? "left ff" : "left cmd"};
+  Series l{{}, kBlue, kSeriesWidth, false, run ? "left cmd" : "left"};
+  Series rref{{}, kPink, kReferenceWidth, true, run ? "right ff" : "right cmd"};
+  Series r{{}, kPink, kSeriesWidth, false, run ? "right cmd" : "right"};
   for (const auto& row : in.log.rows) {
     const double t = row.t;
     const double a = run ? row.ul_ff : row.ul_cmd, b = run ? row.ul_cmd : row.ul_actual;
@@ -367,7 +378,7 @@ void draw_page(cairo_t* cr, const DiffPlotInput& in) {
   cairo_restore(cr);
   draw_worst(cr, in, t);
   colour(cr, kRule);
-  cairo_set_line_width(cr, 0.5);
+  cairo_set_line_width(cr, kHairline);
   cairo_rectangle(cr, kMap.x, kMap.y, kMap.w, kMap.h);
   cairo_stroke(cr);
   colour_bar(cr, scale);

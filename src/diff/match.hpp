@@ -34,7 +34,9 @@ struct PathPoint {
 };
 
 // The plan as segments between consecutive trajectory rows (linear interpolation between rows
-// follows the path to within 0.05 mm, docs/formats.md).
+// follows the path to within 0.05 mm, docs/formats.md), with each row's blade travel and the
+// planned stops (rows at one place). Use: PlanPath plan(read_trajectory(file), file), then
+// match_log(plan, log) or diff(plan, log) (figures.hpp); it is read-only after construction.
 class PlanPath {
  public:
   // Throws formats::InputError when the trajectory has fewer than two rows.
