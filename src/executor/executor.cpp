@@ -165,10 +165,6 @@ RunSummary Loop::run(double start_progress, bool resumed) {
       throw;
     }
   }
-  // The first solve sets the optimiser up and is many times slower than the rest: do it
-  // before the watchdog watches, while the robot stands.
-  p_.controller.solve(p_.reference.at(progress_->progress()).pose, p_.reference.horizon(progress_->progress(), s_.control.step, s_.control.horizon));
-  p_.controller.reset();
   watchdog_.emplace(p_.clock, s_.control.watchdog_after, [this] { p_.link.send_zero(); });
   watchdog_->start();
   const double step = s_.control.step;

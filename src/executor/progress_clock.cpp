@@ -43,7 +43,9 @@ ClockStatus ProgressClock::advance(double dt, const Pose2& robot, double speed) 
   if (const StopInterval* stop = reference_.stop_at(progress_)) {
     // Plan time runs through a stop, but leaves it only once the robot stands still.
     double next = progress_ + dt;
-    if (next >= stop->t1 && !settled && held_ <= settings_.settle_timeout) {
+    if (settled) settled_stop_ = stop->t0;
+    const bool was_still = settled_stop_ == stop->t0;
+    if (next >= stop->t1 && !was_still && held_ <= settings_.settle_timeout) {
       next = stop->t1;
       held_ += dt;
     } else if (next >= stop->t1) {

@@ -41,6 +41,9 @@ class ProgressClock {
   double progress_;
   double lag_ = 0.0;
   double held_ = 0.0;    // s spent held at a stop's end (or the plan's) waiting to settle
+  // The stop the robot was last seen still in (its start time): once still during a stop, it
+  // may leave at the stop's end even if a wheel started early (a reversal command sent ahead).
+  double settled_stop_ = -1.0;
   double travel_ = 1.0;  // +1 forward, -1 reverse: the direction of the last moving instant
 };
 

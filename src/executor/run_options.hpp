@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "executor/mpc/mpc.hpp"
 #include "formats/profile.hpp"
 
 namespace kerf::executor {
@@ -18,7 +19,8 @@ struct LinkSettings {
   int baud = 57600;             // the first Create's Open Interface rate
   OiMode mode = OiMode::Safe;   // Safe keeps the robot's own cliff and wheel-drop stops armed
   bool sensors = true;          // stream packets 7 and 14 and stop on bumps, drops, stalls
-  double silent_after = 0.1;    // s without a valid stream frame: the link is frozen
+  double silent_after = 0.2;    // s without a valid stream frame (13 frames of 15 ms): the link
+                                // is frozen; a busy computer's 0.1 s hiccup is not
   double write_timeout = 0.1;   // s a write may wait for room before it is an error
   double startup_grace = 1.0;   // s after asking for the stream before silence counts
 };
@@ -45,13 +47,10 @@ struct WheelCalibrationSettings {
 
 // The controller and the reference clock.
 struct ControlSettings {
-  int horizon = 20;                 // MPC steps
-  double step = 0.05;               // s per step = the control period
-  double weight_cross_track = 1.0;  // see MpcWeights
-  double weight_along_track = 0.1;
-  double weight_heading = 1.0e3;
-  double weight_input = 1.0e-3;
-  int max_iterations = 10;          // Ipopt iterations per solve
+  int horizon = MpcConfig{}.horizon;  // MPC steps (the MPC's default, 20)
+  double step = MpcConfig{}.step;     // s per step = the control period (0.05)
+  MpcWeights weights;               // the MPC's own defaults (docs/controller.md)
+  int max_iterations = MpcConfig{}.max_iterations;  // Ipopt iterations per solve
   double abort_cross_track = 15.0;  // mm: beyond it the run stops
   double command_latency = 0.06;    // s from sending a command to the wheels following it:
                                     // a serial hop (~0.01) and the motors' lag (~0.05), estimated

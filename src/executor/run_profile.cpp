@@ -138,15 +138,16 @@ void read_calibration(const std::string& path, const toml::table& t, WheelCalibr
 void read_control(const std::string& path, const toml::table& t, ControlSettings& c) {
   TableReader r(path, t, "control");
   r.only({"horizon", "step", "weight_cross_track", "weight_along_track", "weight_heading",
-          "weight_input", "max_iterations", "abort_cross_track", "command_latency",
+          "weight_input", "weight_rate", "max_iterations", "abort_cross_track", "command_latency",
           "watchdog_after", "lag_full_rate", "lag_zero_rate", "settle_speed", "settle_timeout", "prearm_reversals", "prearm_max_speed",
           "resume_distance", "resume_heading", "calibration"});
   r.integer("horizon", c.horizon, 1, 200);
   r.number("step", c.step, 0.0, 1.0, true);
-  r.number("weight_cross_track", c.weight_cross_track, 0.0, kInf);
-  r.number("weight_along_track", c.weight_along_track, 0.0, kInf);
-  r.number("weight_heading", c.weight_heading, 0.0, kInf);
-  r.number("weight_input", c.weight_input, 0.0, kInf, true);
+  r.number("weight_cross_track", c.weights.cross_track, 0.0, kInf);
+  r.number("weight_along_track", c.weights.along_track, 0.0, kInf);
+  r.number("weight_heading", c.weights.heading, 0.0, kInf);
+  r.number("weight_input", c.weights.input, 0.0, kInf, true);
+  r.number("weight_rate", c.weights.rate, 0.0, kInf);
   r.integer("max_iterations", c.max_iterations, 1, 1000);
   r.number("abort_cross_track", c.abort_cross_track, 0.0, kInf, true);
   r.number("command_latency", c.command_latency, 0.0, kInf);
@@ -236,10 +237,11 @@ std::vector<std::string> describe(const RunProfile& p) {
   const ControlSettings& c = p.control;
   num("control.horizon", c.horizon);
   num("control.step", c.step);
-  num("control.weight_cross_track", c.weight_cross_track);
-  num("control.weight_along_track", c.weight_along_track);
-  num("control.weight_heading", c.weight_heading);
-  num("control.weight_input", c.weight_input);
+  num("control.weight_cross_track", c.weights.cross_track);
+  num("control.weight_along_track", c.weights.along_track);
+  num("control.weight_heading", c.weights.heading);
+  num("control.weight_input", c.weights.input);
+  num("control.weight_rate", c.weights.rate);
   num("control.max_iterations", c.max_iterations);
   num("control.abort_cross_track", c.abort_cross_track);
   num("control.command_latency", c.command_latency);

@@ -59,7 +59,7 @@ MpcConfig mpc_config(const RunProfile& p, const formats::Trajectory& plan) {
   c.wheel_base = p.robot.wheel_base;
   c.wheel_max = p.robot.wheel_max;
   c.rmin = plan.meta.rmin;
-  c.weights = {p.control.weight_cross_track, p.control.weight_along_track, p.control.weight_heading, p.control.weight_input};
+  c.weights = p.control.weights;
   c.max_iterations = p.control.max_iterations;
   return c;
 }
@@ -94,13 +94,20 @@ int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory pl
     device = sim->device();
   }
   SerialPort port(device, profile.link.baud);
-  std::unique_ptr<Controller> controller = make_mpc_controller(mpc_config(profile, reference.trajectory()));
+  std::unique_ptr<Controller> mpc = make_mpc_controller(mpc_config(profile, reference.trajectory()));
+  // The first solve sets the optimiser up and is many times slower than the rest: made
+  // here, before the robot moves and before any deadline applies.
+  mpc->solve(reference.at(start).pose, reference.horizon(start, profile.control.step, profile.control.horizon));
+  mpc->reset();
+  // A solve may take at most this share of a period before the feed-forward goes instead.
+  constexpr double kSolveBudget = 0.6;
+  DeadlineController controller(std::move(mpc), kSolveBudget * profile.control.step * clock.wall_per_second());
   RunLog log(o.log, resumed.has_value());
   write_log_head(log, o, sha, profile, reference.trajectory(), resumed);
   RobotLink link(port, profile.link, clock);
   StatusLine status(::isatty(STDERR_FILENO) == 1, clock.wall_per_second());
   poses.start();
-  ExecutorParts parts{clock, link, poses, log, *controller, reference, profile, status, signal};
+  ExecutorParts parts{clock, link, poses, log, controller, reference, profile, status, signal};
   Executor executor(parts, resumed ? resumed->last_t : 0.0);
   RunSummary s;
   try {

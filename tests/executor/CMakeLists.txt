@@ -1,7 +1,7 @@
 # Tests of src/executor (kerf-run). ctest names start with Run.
 kerf_test(kerf_run_unit_test
   SOURCES open_interface_test.cpp pose_feed_test.cpp reference_test.cpp wheel_commands_test.cpp
-          run_profile_test.cpp
+          run_profile_test.cpp robot_link_test.cpp
   DEPS kerf_executor)
 
 # A measuring tool for the figures in docs/executor.md (plan vs kerf-sim's truth log).

@@ -133,3 +133,16 @@ TEST(RunProgressClock, EndsOnceTheRobotSettlesAtTheEnd) {
   EXPECT_EQ(clock.advance(0.05, {0, 0, 0}, 5.0), ClockStatus::Hold);
   EXPECT_EQ(clock.advance(0.05, {0, 0, 0}, 0.1), ClockStatus::Done);
 }
+
+TEST(RunProgressClock, ARobotStillDuringTheStopLeavesOnTimeEvenIfAWheelStartsEarly) {
+  // A wheel's reversal command goes out during the stop; when its pause ends the robot
+  // moves a little before the stop's end. It stood still earlier: no waiting at the end.
+  const Reference ref(line_with_reversal(), 258.0);
+  ControlSettings s;
+  ProgressClock clock(ref, s, 1.0);
+  const Pose2 at_stop{20, 0, 0};
+  clock.advance(0.5, at_stop, 0.2);                 // still
+  EXPECT_EQ(clock.advance(0.45, at_stop, 8.0), ClockStatus::Hold);  // moving again, 1.95
+  clock.advance(0.1, at_stop, 8.0);
+  EXPECT_GT(clock.progress(), 2.0);
+}

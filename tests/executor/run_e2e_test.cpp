@@ -31,7 +31,7 @@ constexpr double kFaultTimeScale = 1.0;
 // The executor's defaults the checks rest on (docs/executor.md, "Stops").
 constexpr double kPeriod = 0.05;      // s, control period
 constexpr double kStaleAfter = 0.2;   // s, [pose] stale_after
-constexpr double kSilentAfter = 0.1;  // s, [link] silent_after
+constexpr double kSilentAfter = 0.2;  // s, [link] silent_after
 // The truth log samples every 10 ms and the link adds ~10 ms: allow both on top of the
 // three control periods the contract gives.
 constexpr double kZeroWithin = 3 * kPeriod + 0.02;
@@ -157,9 +157,10 @@ TEST(RunFaults, PoseJump) { expect_fault_stop("pose_jump", at("pose-jump"), "pos
 
 TEST(RunFaults, WheelStall) { expect_fault_stop("wheel_stall", at("wheel-stall", ":right"), "overcurrent", kFaultAt); }
 
-TEST(RunFaults, SerialFreezeForAFifthOfASecond) {
-  // The zero waits in the link until the robot thaws at T + 0.2 s: still inside the limits.
-  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.2"), "serial_silent", kFaultAt + kSilentAfter);
+TEST(RunFaults, SerialFreezeForAQuarterSecond) {
+  // Noticed at T + 0.2 s; the zero waits in the link until the robot thaws at T + 0.25 s,
+  // within three periods of that, and the wheels are still by T + 0.5 s.
+  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.25"), "serial_silent", kFaultAt + kSilentAfter);
 }
 
 TEST(RunFaults, Bump) { expect_fault_stop("bump", at("bump", ":left"), "bump", kFaultAt); }
