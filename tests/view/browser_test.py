@@ -41,6 +41,7 @@ SLIDER_TIMES = 9  # times checked per page
 WHEEL_TRIES = 6  # wheel zooms towards a section too small to hover at the fitted zoom
 BENCH_LOADS = 3  # --bench loads the page this many times (the first pays for warming the browser)
 RUN_TIME_SCALE = 4  # the real run's clock: disc.obj's 36 s plan in about 9 s
+MIN_DWELL_S = 0.5  # dwells shorter than this are not looked for (the page lists those of 0.1 s and more)
 PLAY_WAIT_S = 0.6  # playing this long at 10x must move the slider on
 WHEEL_DELTA = 400  # per try: the page zooms by exp(400 * 0.0015), about 1.8 times
 WINDOW = (1400, 900)
@@ -74,11 +75,29 @@ def read_trajectory(path):
     t = [float(r[col["t"]]) for r in body]
     x = [float(r[col["x"]]) for r in body]
     y = [float(r[col["y"]]) for r in body]
-    return t, x, y
+    dirs = [int(r[col["dir"]]) for r in body]
+    return t, x, y, dirs
+
+
+def longest_dwell(traj):
+    """The longest stretch of still rows between a forward and a reverse move: (t0, t1) or None."""
+    t, _, _, dirs = traj
+    best, i = None, 0
+    while i < len(t):
+        if dirs[i] != 0:
+            i += 1
+            continue
+        j = i
+        while j < len(t) and dirs[j] == 0:
+            j += 1
+        if 0 < i and j < len(t) and dirs[i - 1] * dirs[j] < 0 and (best is None or t[j] - t[i] > best[1] - best[0]):
+            best = (t[i], t[j])
+        i = j
+    return best
 
 
 def position_at(traj, t):
-    ts, xs, ys = traj
+    ts, xs, ys = traj[:3]
     i = max(0, bisect.bisect_right(ts, t) - 1)
     j = min(i + 1, len(ts) - 1)
     span = ts[j] - ts[i]
@@ -259,6 +278,14 @@ def check_slider(d, traj, fails, name):
         fails.check(err <= BLADE_TOLERANCE_MM,
                     "%s: at t %.3f s the blade is drawn at (%.3f, %.3f), the trajectory is at (%.3f, %.3f): %.3f mm" %
                     (name, t, bx, by, ex, ey, err))
+    # A dwell before reversing shows as it happens: in the readout and as a ring at the blade.
+    dwell = longest_dwell(traj)
+    if dwell and dwell[1] - dwell[0] >= MIN_DWELL_S:
+        state = d.execute_script("""kerfView.setTime(arguments[0]);
+          return [document.getElementById('readout').textContent, getComputedStyle(document.querySelector('#blade .stop-ring')).display]""",
+                                 (dwell[0] + dwell[1]) / 2)
+        fails.check("dwell before reversing" in state[0] and state[1] != "none",
+                    "%s: in the dwell at %.2f-%.2f s the page shows %r, ring %s" % (name, dwell[0], dwell[1], state[0], state[1]))
     # The keyboard steps it too.
     from selenium.webdriver.common.keys import Keys
     before = d.execute_script("return kerfView.time()")
@@ -417,7 +444,7 @@ def plan_samples(kerf, samples_dir, out, fails):
 
 def write_run_log(traj_path, log_path):
     """A small kerf-run log: the plan's own rows with a known sideways offset on a stretch."""
-    t, x, y = read_trajectory(traj_path)
+    t, x, y, _ = read_trajectory(traj_path)
     with open(log_path, "w") as f:
         f.write("# kerf-run-log 1\n# program test sha256 0\n")
         f.write("t,x_ref,y_ref,theta_ref,x,y,theta,ul_ff,ur_ff,ul,ur,cross_track,solve_ms,status,progress,section,kind\n")

@@ -304,7 +304,11 @@
     return addMark(g, 0, 0, 0, layers.blade);
   }
   const blade = traj ? bladeMark("#c00000", null) : null;
-  if (blade) blade.el.id = "blade";
+  let stopRing = null; // shown round the blade while it stands still
+  if (blade) {
+    blade.el.id = "blade";
+    stopRing = el("circle", { r: 16, class: "stop-ring" }, blade.el);
+  }
 
   // ---------- pan and zoom ----------
   function size() { return { w: svg.clientWidth || 800, h: svg.clientHeight || 600 }; }
@@ -546,6 +550,8 @@
     let state = p.dir > 0 ? "cutting forward" : p.dir < 0 ? "reversing" : "stopped";
     if (p.kind === "L" && p.dir !== 0) state = "linking";
     if (stop) state = (stop.reversal ? "dwell before reversing" : "stopped") + " (" + timeText(stop.t1 - stop.t0) + ")";
+    stopRing.classList.toggle("on", !!stop);
+    stopRing.classList.toggle("dwell", !!stop && stop.reversal);
     const sec = p.sec >= 0 ? "section " + p.sec + " " + TYPE_NAMES[p.kind] : "link (section -1)";
     return "t " + time.toFixed(2) + " s\nspeed " + Math.abs(p.v).toFixed(1) + " mm/s\n" + sec + "\n" + state;
   }
