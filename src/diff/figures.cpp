@@ -71,6 +71,10 @@ size_t kind_index(char kind) {
 void group_figures(const PlanPath& plan, DiffResult& r) {
   std::vector<double> buffer;
   r.overall = error_set(r.matches, nullptr, buffer);
+  // A group of every row (one section, one kind) has the overall figures: no second pass.
+  const auto figures = [&](const std::vector<size_t>& idx) {
+    return idx.size() == r.matches.size() ? r.overall : error_set(r.matches, &idx, buffer);
+  };
 
   std::array<std::vector<size_t>, kKinds.size()> by_kind;
   std::vector<size_t> forward, reverse;
@@ -83,11 +87,10 @@ void group_figures(const PlanPath& plan, DiffResult& r) {
     if (plan.section(seg) >= 0) by_section[plan.section(seg)].push_back(i);
   }
   for (size_t k = 0; k < kKinds.size(); ++k)
-    if (!by_kind[k].empty()) r.kinds.push_back({kKinds[k], error_set(r.matches, &by_kind[k], buffer)});
-  r.forward = error_set(r.matches, &forward, buffer);
-  r.reverse = error_set(r.matches, &reverse, buffer);
-  for (const auto& [id, idx] : by_section)
-    r.sections.push_back({id, plan.kind(r.matches[idx.front()].segment), error_set(r.matches, &idx, buffer)});
+    if (!by_kind[k].empty()) r.kinds.push_back({kKinds[k], figures(by_kind[k])});
+  r.forward = figures(forward);
+  r.reverse = figures(reverse);
+  for (const auto& [id, idx] : by_section) r.sections.push_back({id, plan.kind(r.matches[idx.front()].segment), figures(idx)});
 }
 
 std::optional<RadialFigures> radial_figures(const PlanPath& plan, const Log& log, const std::vector<Match>& matches) {

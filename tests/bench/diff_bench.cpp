@@ -1,7 +1,7 @@
 // kerf diff on a long run: 10^6 log rows (a 14-hour run at 20 Hz) against a 10^5-row plan
 // (one row every 0.5 s), target <= 2 s. The plan is 106 laps of one circle, the hardest case
-// for the matcher's window (every lap lies on the last), and the log follows it with 1 mm of
-// pose noise. "Compute" times matching and figures on data in memory; "ReadAndCompute" adds
+// for the matcher's window (every lap lies on the last), each lap a section of its own; the
+// log follows it with 1 mm of pose noise. "Compute" times matching and figures on data in memory; "ReadAndCompute" adds
 // reading both files, as `kerf diff` does.
 #include <benchmark/benchmark.h>
 
@@ -41,6 +41,14 @@ const Data& data() {
     // Half a step past kPlanRows - 1 steps, so rounding cannot add or drop a row.
     const double length = kFeed * kPlanDt * (static_cast<double>(kPlanRows) - 0.5);
     out.plan = td::plan_along(td::circle(kRadius), 0.0, length / kRadius, kFeed, kPlanDt);
+    // Every lap its own section, of kinds O C I S in turn, so the per-section and per-kind
+    // figures are computed over groups of their own, as for a real plan.
+    const double lap_rows = 2.0 * M_PI * kRadius / (kFeed * kPlanDt);
+    for (size_t i = 0; i < out.plan.rows.size(); ++i) {
+      const int lap = static_cast<int>(static_cast<double>(i) / lap_rows);
+      out.plan.rows[i].section = lap;
+      out.plan.rows[i].kind = "OCIS"[lap % 4];
+    }
     const double duration = out.plan.rows.back().t;
     std::mt19937 rng(7);
     std::normal_distribution<double> noise(0.0, kNoiseMm);
