@@ -136,7 +136,9 @@ std::string view_data_json(const ViewInput& in) {
   j["traj"] = trajectory_json(in);
   j["stops"] = stops_json(in.stops);
   j["run"] = run_json(in);
-  return j.dump();
+  // Names from a drawing (a file or layer name in a warning) may not be UTF-8: replace the bad
+  // bytes rather than refuse the page.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 }  // namespace kerf::view

@@ -280,3 +280,11 @@ TEST(ViewPage, DataBlockIsSafeJsonAndThePageNeedsNoNetwork) {
   EXPECT_EQ(html.find("<!--KERF-"), std::string::npos);
   EXPECT_EQ(html.find("/*KERF-"), std::string::npos);
 }
+
+TEST(ViewPage, BytesThatAreNotUtf8AreReplacedNotRefused) {
+  const kv::ViewInput in = kv::make_view_input(kv::parse_view_plan(square_plan_json(), "p"), std::nullopt, std::nullopt);
+  kv::ViewInput bad = in;
+  bad.warnings.push_back("layer \xe9paisseur skipped");  // Latin-1, as an old DXF may hold
+  const nlohmann::json data = nlohmann::json::parse(kv::view_data_json(bad));
+  EXPECT_NE(data["warnings"].back().get<std::string>().find("paisseur"), std::string::npos);
+}
