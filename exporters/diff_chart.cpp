@@ -158,6 +158,24 @@ void draw_legend(cairo_t* cr, const Axes& a, const Chart& chart) {
   }
 }
 
+void draw_events(cairo_t* cr, const Axes& a, const Chart& chart) {
+  double last = -std::numeric_limits<double>::infinity();
+  cairo_set_line_width(cr, 0.4);
+  for (const ChartEvent& e : chart.events) {
+    const double px = a.page({e.x, 0.0}).x;
+    if (px < a.plot.x - kColumnPt || px > a.plot.x + a.plot.w + kColumnPt) continue;  // the last row is on the frame
+    if (e.text.empty() && px - last < kColumnPt) continue;
+    last = px;
+    colour(cr, kRed, 0.5);
+    cairo_move_to(cr, px, a.plot.y);
+    cairo_line_to(cr, px, a.plot.y + a.plot.h);
+    cairo_stroke(cr);
+    if (e.text.empty()) continue;
+    font(cr, kTickSize);
+    label(cr, px - 2.0, a.plot.y + 8.0, e.text, kRed, Align::Right);
+  }
+}
+
 void draw_marks(cairo_t* cr, const Axes& a, const Chart& chart) {
   for (const ChartMark& m : chart.marks) {
     const Pt p = a.page(m.at);
@@ -254,6 +272,7 @@ void draw_chart(cairo_t* cr, const Rect& area, const Chart& chart) {
   cairo_save(cr);
   cairo_rectangle(cr, a.plot.x, a.plot.y, a.plot.w, a.plot.h);
   cairo_clip(cr);
+  draw_events(cr, a, chart);
   for (const Series& s : chart.series) stroke_series(cr, thinned(s.points, a.x0, a.sx, a.y0, a.sy), s);
   cairo_restore(cr);
   draw_marks(cr, a, chart);

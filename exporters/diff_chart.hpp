@@ -72,11 +72,18 @@ struct ChartMark {
   std::string text;
 };
 
+// A moment marked across the chart (a failed solve, the stop that ended the run).
+struct ChartEvent {
+  double x = 0.0;
+  std::string text;  // drawn at the top; empty for a bare line
+};
+
 struct Chart {
   std::string title;   // with the y unit, e.g. "Cross-track error (mm)"
   std::string x_unit;
   std::vector<Series> series;
   std::vector<ChartMark> marks;
+  std::vector<ChartEvent> events;  // in x order; lines closer than half a point are drawn once
   bool symmetric = false;  // y range symmetric about 0
   std::string empty_note;  // said instead when no series has points
 };

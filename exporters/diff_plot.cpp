@@ -226,6 +226,21 @@ void draw_worst(cairo_t* cr, const DiffPlotInput& in, const Xform& t) {
   }
 }
 
+// Where a kerf-run log's run was stopped by a fault: a red square on its last pose, named.
+void draw_stop(cairo_t* cr, const DiffPlotInput& in, const Xform& t) {
+  if (in.log.kind != diff::LogKind::Run || in.result.matches.empty()) return;
+  const auto& last = in.log.rows[in.result.matches.back().log_row];
+  const auto& final_row = in.log.rows.back();
+  if (!diff::is_stop(final_row.status) || final_row.status == diff::RunStatus::Done) return;
+  constexpr double kSquare = 5.0;  // pt
+  const Pt p = t(last.x, last.y);
+  cairo_rectangle(cr, p.x - 0.5 * kSquare, p.y - 0.5 * kSquare, kSquare, kSquare);
+  colour(cr, kRed);
+  cairo_fill(cr);
+  font(cr, kMarkText, true);
+  label(cr, p.x + kSquare, p.y - kSquare, std::string("stopped: ") + diff::status_name(final_row.status), kRed);
+}
+
 std::string base_name(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -318,6 +333,19 @@ double figures_block(cairo_t* cr, const DiffPlotInput& in) {
   return lines.bottom();
 }
 
+// From a kerf-run log, why things went as they did: every failed solve, and the stop that
+// ended the run unless it was `done`, named.
+std::vector<ChartEvent> run_events(const diff::Log& log) {
+  std::vector<ChartEvent> events;
+  if (log.kind != diff::LogKind::Run) return events;
+  for (const auto& row : log.rows) {
+    if (row.status == diff::RunStatus::SolveFailed) events.push_back({row.t, ""});
+    if (diff::is_stop(row.status) && row.status != diff::RunStatus::Done)
+      events.push_back({row.t, diff::status_name(row.status)});
+  }
+  return events;
+}
+
 // Cross-track error against time; for a plan that is one circle, the radial error instead
 // (the paper's figure 5A). The worst spots are marked where they are in time.
 Chart error_chart(const DiffPlotInput& in) {
@@ -325,7 +353,7 @@ Chart error_chart(const DiffPlotInput& in) {
   // Built whole: assigning short literals member by member trips GCC 12's -Wrestrict.
   Chart c{radial ? "Radial error against time (mm, outside the circle +)"
                  : "Cross-track error against time (mm, left of the plan +)",
-          "time (s)", {}, {}, true, ""};
+          "time (s)", {}, {}, {}, true, ""};
   const auto error_of = [&](const diff::Match& m) {
     if (!radial) return m.cross_track;
     const auto& row = in.log.rows[m.log_row];
@@ -338,6 +366,7 @@ Chart error_chart(const DiffPlotInput& in) {
     const diff::WorstSpot& w = in.result.worst[i];
     c.marks.push_back({{w.t, error_of(in.result.matches[w.match])}, std::to_string(i + 1)});
   }
+  c.events = run_events(in.log);
   return c;
 }
 
@@ -346,7 +375,7 @@ Chart error_chart(const DiffPlotInput& in) {
 Chart wheel_chart(const DiffPlotInput& in) {
   const bool run = in.source.log_kind == diff::LogKind::Run;
   Chart c{run ? "Wheel speeds: feed-forward against commanded (mm/s)" : "Wheel speeds: commanded against actual (mm/s)",
-          "time (s)", {}, {}, false, "no wheel speeds in this log"};
+          "time (s)", {}, {}, {}, false, "no wheel speeds in this log"};
   Series lref{{}, kBlue, kReferenceWidth, true, run ? "left ff" : "left cmd"};
   Series l{{}, kBlue, kSeriesWidth, false, run ? "left cmd" : "left"};
   Series rref{{}, kPink, kReferenceWidth, true, run ? "right ff" : "right cmd"};
@@ -377,6 +406,7 @@ void draw_page(cairo_t* cr, const DiffPlotInput& in) {
   draw_actual(cr, in, t, scale);
   cairo_restore(cr);
   draw_worst(cr, in, t);
+  draw_stop(cr, in, t);
   colour(cr, kRule);
   cairo_set_line_width(cr, kHairline);
   cairo_rectangle(cr, kMap.x, kMap.y, kMap.w, kMap.h);
