@@ -13,6 +13,8 @@
   const ORDER_OFFSET_PX = 17; // order numbers sit this far off the curve, in the waste
   const STEP_S = 1; // arrow keys step the slider by this much (shift: ten times)
   const ERROR_BINS = 8; // colours of the cross-track scale
+  const REVERSE_OFFSET_PX = 3; // reverse moves sit this far beside their kerf (the report: 2.6 pt)
+  const REOFFSET_RATIO = 0.05; // reverse moves are placed again after a zoom by more than this
   const WORST_ZOOM_MM = 50; // a worst spot is shown with this much around it
 
   const data = JSON.parse(document.getElementById("kerf-data").textContent);
@@ -175,7 +177,7 @@
     for (let k = a; k <= b && !dir; k++) dir = traj.dir[k];
     const kind = traj.kind[a];
     const p = el("path", { class: dir < 0 ? "kerf reverse" : "kerf", stroke: kind === "L" ? pal.Ledge : pal[kind] }, layers.kerf);
-    pieces.push({ a: a, b: b, t0: traj.t[a], t1: traj.t[b], el: p, shown: -1 });
+    pieces.push({ a: a, b: b, t0: traj.t[a], t1: traj.t[b], el: p, shown: -1, reverse: dir < 0 });
   }
   function flatRange(a, b, extra) {
     const flat = [];
@@ -183,18 +185,39 @@
     if (extra) flat.push(extra.x, extra.y);
     return flat;
   }
+  // A reverse move is drawn beside the kerf it retraces, on its left as the blade backs out,
+  // as in the report, so both stay visible: each point moves along the left normal.
+  function besideKerf(flat) {
+    const n = flat.length / 2, off = REVERSE_OFFSET_PX / view.scale, out = new Array(flat.length);
+    for (let i = 0; i < n; i++) {
+      const a = Math.max(0, i - 1), b = Math.min(n - 1, i + 1);
+      const dx = flat[2 * b] - flat[2 * a], dy = flat[2 * b + 1] - flat[2 * a + 1], d = Math.hypot(dx, dy);
+      out[2 * i] = flat[2 * i] + (d > 0 ? -dy / d * off : 0);
+      out[2 * i + 1] = flat[2 * i + 1] + (d > 0 ? dx / d * off : 0);
+    }
+    return out;
+  }
+  function pieceData(p, flat) { return pathData(p.reverse ? besideKerf(flat) : flat, false); }
   function showKerf(t) {
     for (const p of pieces) {
       if (t >= p.t1) {
-        if (p.shown !== 2) { p.el.setAttribute("d", pathData(flatRange(p.a, p.b), false)); p.shown = 2; }
+        if (p.shown !== 2) { p.el.setAttribute("d", pieceData(p, flatRange(p.a, p.b))); p.shown = 2; }
       } else if (t < p.t0) {
         if (p.shown !== 0) { p.el.setAttribute("d", ""); p.shown = 0; }
       } else {
         const i = indexAt(t);
-        p.el.setAttribute("d", pathData(flatRange(p.a, Math.max(p.a, Math.min(i, p.b)), poseAt(t)), false));
+        p.el.setAttribute("d", pieceData(p, flatRange(p.a, Math.max(p.a, Math.min(i, p.b)), poseAt(t))));
         p.shown = 1;
       }
     }
+  }
+  // The offset is in pixels: after a zoom the reverse moves are placed again.
+  let offsetScale = 0;
+  function replaceReverses() {
+    if (!traj || Math.abs(view.scale / offsetScale - 1) < REOFFSET_RATIO) return;
+    offsetScale = view.scale;
+    for (const p of pieces) if (p.reverse) p.shown = -1;
+    showKerf(time);
   }
 
   // ---------- the trajectory at a time ----------
@@ -319,6 +342,7 @@
     const k = 1 / view.scale;
     for (const m of marks) placeMark(m, k);
     scaleBar();
+    replaceReverses();
   }
   function placeMark(m, k) {
     m.el.setAttribute("transform", "translate(" + m.x + " " + -m.y + ") scale(" + k + ")");
