@@ -257,6 +257,13 @@ class Reader {
         comment(line);
         continue;
       }
+      // A row cut off by a crash, then the comment kerf-run --resume appends to the same file.
+      if (const size_t glued = line.find("# "); glued != std::string::npos) {
+        log_.warnings.push_back(log_.path + ": " + at_line(source_.number()) +
+                                ": a row cut off (a crash before a resumed run), skipped");
+        comment(line.substr(glued));
+        continue;
+      }
       split(line, fields_);
       if (fields_.size() != columns_.count)
         fail(source_.number(), std::to_string(fields_.size()) + " fields, the header has " +

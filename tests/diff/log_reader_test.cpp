@@ -107,6 +107,27 @@ TEST(DiffLogReader, ATruncatedLogIsReadToItsLastWholeLine) {
   }
 }
 
+// A run that crashed mid-row, then resumed into the same log: the cut-off row is skipped with
+// a warning, the comment glued onto it is read, and the rows after it are kept.
+TEST(DiffLogReader, ACrashThenAResumeInOneLog) {
+  const td::TempDir d("resumed");
+  const fs::path p = d / "run.csv";
+  td::write_run_log(p.string(), rows(10));
+  const std::string whole = slurp(p);
+  auto more = rows(20);
+  more.erase(more.begin(), more.begin() + 10);
+  td::write_run_log((d / "more.csv").string(), more, {"# stopped done: the whole program was run"});
+  const std::string tail = slurp(d / "more.csv");
+  const std::string rows_after = tail.substr(tail.find("\n", tail.find("t,x_ref")) + 1);
+  spit(p, whole.substr(0, whole.size() - 9) + "# resumed at progress 0.45 s after 0.45 s\n" + rows_after);
+  const auto log = read_log(p.string());
+  EXPECT_EQ(log.rows.size(), 19u);  // 9 whole rows before the crash, 10 after
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_NE(log.warnings[0].find("line 14: a row cut off"), std::string::npos) << log.warnings[0];
+  ASSERT_EQ(log.stops.size(), 1u);
+  EXPECT_EQ(log.stops[0].reason, "done");
+}
+
 TEST(DiffLogReader, ALogOfAnotherProgramSaysWhatItIs) {
   const td::TempDir d("foreign");
   kerf::formats::Trajectory traj;
