@@ -30,46 +30,47 @@ constexpr double kRadius = 2000.0;     // mm; 106 laps of 12.6 m
 constexpr double kNoiseMm = 1.0;
 
 struct Data {
-  std::string dir, plan_file, log_file;
+  td::TempDir dir{"bench"};  // removed when the program ends
+  std::string plan_file, log_file;
   kerf::formats::Trajectory plan;
   kerf::diff::Log log;
 };
 
+void fill(Data& out) {
+  // Half a step past kPlanRows - 1 steps, so rounding cannot add or drop a row.
+  const double length = kFeed * kPlanDt * (static_cast<double>(kPlanRows) - 0.5);
+  out.plan = td::plan_along(td::circle(kRadius), 0.0, length / kRadius, kFeed, kPlanDt);
+  // Every lap its own section, of kinds O C I S in turn, so the per-section and per-kind
+  // figures are computed over groups of their own, as for a real plan.
+  const double lap_rows = 2.0 * M_PI * kRadius / (kFeed * kPlanDt);
+  for (size_t i = 0; i < out.plan.rows.size(); ++i) {
+    const int lap = static_cast<int>(static_cast<double>(i) / lap_rows);
+    out.plan.rows[i].section = lap;
+    out.plan.rows[i].kind = "OCIS"[lap % 4];
+  }
+  const double duration = out.plan.rows.back().t;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, kNoiseMm);
+  std::vector<td::SynthRow> rows(kLogRows);
+  for (size_t i = 0; i < kLogRows; ++i) {
+    const double t = duration * static_cast<double>(i) / static_cast<double>(kLogRows - 1);
+    td::Pose p = td::plan_pose(out.plan, t);
+    p.x += noise(rng);
+    p.y += noise(rng);
+    rows[i].t = t;
+    rows[i].pose = p;
+  }
+  out.plan_file = (out.dir / "plan.traj.csv").string();
+  out.log_file = (out.dir / "run.truth.csv").string();
+  kerf::formats::write_trajectory(out.plan_file, out.plan);
+  td::write_truth_log(out.log_file, rows);
+  out.log = kerf::diff::read_log(out.log_file);
+}
+
 const Data& data() {
-  static const Data d = [] {
-    Data out;
-    // Half a step past kPlanRows - 1 steps, so rounding cannot add or drop a row.
-    const double length = kFeed * kPlanDt * (static_cast<double>(kPlanRows) - 0.5);
-    out.plan = td::plan_along(td::circle(kRadius), 0.0, length / kRadius, kFeed, kPlanDt);
-    // Every lap its own section, of kinds O C I S in turn, so the per-section and per-kind
-    // figures are computed over groups of their own, as for a real plan.
-    const double lap_rows = 2.0 * M_PI * kRadius / (kFeed * kPlanDt);
-    for (size_t i = 0; i < out.plan.rows.size(); ++i) {
-      const int lap = static_cast<int>(static_cast<double>(i) / lap_rows);
-      out.plan.rows[i].section = lap;
-      out.plan.rows[i].kind = "OCIS"[lap % 4];
-    }
-    const double duration = out.plan.rows.back().t;
-    std::mt19937 rng(7);
-    std::normal_distribution<double> noise(0.0, kNoiseMm);
-    std::vector<td::SynthRow> rows(kLogRows);
-    for (size_t i = 0; i < kLogRows; ++i) {
-      const double t = duration * static_cast<double>(i) / static_cast<double>(kLogRows - 1);
-      td::Pose p = td::plan_pose(out.plan, t);
-      p.x += noise(rng);
-      p.y += noise(rng);
-      rows[i].t = t;
-      rows[i].pose = p;
-    }
-    out.dir = (std::filesystem::temp_directory_path() / "kerf_diff_bench").string();
-    std::filesystem::create_directories(out.dir);
-    out.plan_file = out.dir + "/plan.traj.csv";
-    out.log_file = out.dir + "/run.truth.csv";
-    kerf::formats::write_trajectory(out.plan_file, out.plan);
-    td::write_truth_log(out.log_file, rows);
-    out.log = kerf::diff::read_log(out.log_file);
-    return out;
-  }();
+  static Data d;
+  static const bool filled = (fill(d), true);
+  (void)filled;
   return d;
 }
 
