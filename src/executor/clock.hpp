@@ -2,7 +2,9 @@
 // of kerf-run is in these seconds, so `--time-scale K` runs the same run K times sooner.
 //
 // How to use it: make one ScaledClock per run and hand `Clock&` to the parts that need time;
-// tests that must not depend on real time drive a ManualClock instead.
+// tests of the parts that only read time (the pose feed, the reference clock) drive a
+// ManualClock instead. Parts that wait on the wall (serial timeouts, the watchdog's looks)
+// need a ScaledClock: a ManualClock has no wall time (wall_per_second() is 0).
 #pragma once
 
 #include <atomic>

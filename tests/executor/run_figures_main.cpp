@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   const auto plan = kerf::formats::read_trajectory(argv[1]);
   const auto truth = kerf::test::read_truth(argv[2]);
   const auto f = kerf::test::truth_vs_plan(plan.rows, truth);
-  std::printf("cross_track_peak_mm %.3f\ncross_track_rms_mm %.3f\nsamples %zu\n", f.peak, f.rms, f.samples);
+  std::printf("cross_track_peak_mm %.3f\ncross_track_rms_mm %.3f\nsamples %zu\npeak_at t %.2f s, (%.1f, %.1f) mm\n", f.peak,
+              f.rms, f.samples, f.peak_t, f.peak_x, f.peak_y);
   if (argc == 6) {
     // Rows within 10 mm of the circle: the circle itself, not the way onto it.
     constexpr double kBand = 10.0;

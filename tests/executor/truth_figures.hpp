@@ -62,6 +62,7 @@ inline double distance_to_plan(const std::vector<formats::TrajectoryRow>& plan, 
 struct ErrorFigures {
   double peak = 0, rms = 0;
   size_t samples = 0;
+  double peak_t = 0, peak_x = 0, peak_y = 0;  // where the peak is (truth time, mm)
 };
 
 // Over the truth rows from the first command that moved the robot to the last row.
@@ -73,7 +74,7 @@ inline ErrorFigures truth_vs_plan(const std::vector<formats::TrajectoryRow>& pla
     started = started || r.ul_cmd != 0 || r.ur_cmd != 0;
     if (!started) continue;
     const double d = distance_to_plan(plan, r.x, r.y);
-    f.peak = std::max(f.peak, d);
+    if (d > f.peak) f.peak = d, f.peak_t = r.t, f.peak_x = r.x, f.peak_y = r.y;
     sum += d * d;
     ++f.samples;
   }
@@ -89,7 +90,7 @@ inline ErrorFigures truth_vs_circle(const std::vector<TruthRow>& truth, double c
   for (const TruthRow& r : truth) {
     const double e = std::abs(std::hypot(r.x - cx, r.y - cy) - radius);
     if (e > band) continue;
-    f.peak = std::max(f.peak, e);
+    if (e > f.peak) f.peak = e, f.peak_t = r.t, f.peak_x = r.x, f.peak_y = r.y;
     sum += e * e;
     ++f.samples;
   }
