@@ -50,6 +50,10 @@ const std::string kZeroDrive("\x91\x00\x00\x00\x00", 5);
 
 struct Paths {
   std::string dir, log, truth, capture;
+  // A passing test leaves nothing behind; a failing one keeps its logs to look at.
+  ~Paths() {
+    if (!::testing::Test::HasFailure() && !dir.empty()) fs::remove_all(dir);
+  }
 };
 
 Paths paths(const std::string& name) {
