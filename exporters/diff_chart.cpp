@@ -190,44 +190,6 @@ void draw_marks(cairo_t* cr, const Axes& a, const Chart& chart) {
 
 }  // namespace
 
-void colour(cairo_t* cr, Rgb c, double alpha) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
-
-void font(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double text_width(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
-}
-
-double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a) {
-  const double w = text_width(cr, s);
-  if (a == Align::Centre) x -= 0.5 * w;
-  if (a == Align::Right) x -= w;
-  colour(cr, c);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-  return w;
-}
-
-void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a) {
-  const double w = text_width(cr, s);
-  if (a == Align::Centre) x -= 0.5 * w;
-  if (a == Align::Right) x -= w;
-  cairo_move_to(cr, x, y);
-  cairo_text_path(cr, s.c_str());
-  colour(cr, kWhite);
-  cairo_set_line_width(cr, 2.4);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
-  colour(cr, c);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-}
-
 std::string fmt(const char* f, double v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, f, v);

@@ -9,22 +9,21 @@
 #include <string>
 #include <vector>
 
+#include "exporters/cairo_text.hpp"
+
 namespace kerf::exporters::plot {
 
 // A4 landscape in pt, as the plan report.
 inline constexpr double kPageWidth = 841.89;
 inline constexpr double kPageHeight = 595.28;
-inline constexpr const char* kFont = "DejaVu Sans";
 
-struct Rgb {
-  double r, g, b;
-};
+using Rgb = palette::Rgb;
 // The report's palette.
-inline constexpr Rgb kBlack{0.0, 0.0, 0.0};
-inline constexpr Rgb kWhite{1.0, 1.0, 1.0};
-inline constexpr Rgb kTarget{0.70, 0.70, 0.70};  // the planned path, as the report's target curve
-inline constexpr Rgb kGrey{0.40, 0.40, 0.40};
-inline constexpr Rgb kRule{0.80, 0.80, 0.80};
+using palette::kBlack;
+using palette::kWhite;
+using palette::kTarget;  // the planned path, as the report's target curve
+using palette::kGrey;
+using palette::kRule;
 inline constexpr Rgb kBlue{0.12, 0.42, 0.90};
 inline constexpr Rgb kGreen{0.13, 0.63, 0.22};
 inline constexpr Rgb kYellow{0.98, 0.75, 0.05};
@@ -41,13 +40,13 @@ struct Pt {
   double x = 0.0, y = 0.0;
 };
 
-void colour(cairo_t* cr, Rgb c, double alpha = 1.0);
-void font(cairo_t* cr, double size, bool bold = false);
-enum class Align { Left, Centre, Right };
-double text_width(cairo_t* cr, const std::string& s);
-double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left);
-// Text with a white halo, to read over lines.
-void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left);
+// Text and colour as the plan report sets them (exporters/cairo_text.hpp).
+using typeset::Align;
+using typeset::colour;
+using typeset::font;
+using typeset::label;
+using typeset::text;
+using typeset::text_width;
 std::string fmt(const char* f, double v);
 
 // The error ramp: blue (0) through green and yellow to red (1), clamped.

@@ -2,8 +2,6 @@
 // an SVG, PDF or PNG surface. Every size is in page units (pt), so any plan reads the same.
 #include "exporters/diff_plot.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exporters/cairo_canvas.hpp"
 #include "exporters/diff_chart.hpp"
 #include "formats/atomic_file.hpp"
 
@@ -420,39 +419,7 @@ void draw_page(cairo_t* cr, const DiffPlotInput& in) {
   draw_chart(cr, {kPanelX, top + h + kChartGap, kPanelW, h}, wheel_chart(in));
 }
 
-// ---- surfaces ----
-
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void check(cairo_status_t status, const char* what) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("diff plot: ") + what + ": " + cairo_status_to_string(status));
-}
-
-// Owns a surface and its context.
-struct Canvas {
-  cairo_surface_t* surface = nullptr;
-  cairo_t* cr = nullptr;
-  explicit Canvas(cairo_surface_t* s) : surface(s) {
-    check(cairo_surface_status(surface), "cannot create the surface");
-    cr = cairo_create(surface);
-    check(cairo_status(cr), "cannot create the drawing context");
-  }
-  ~Canvas() {
-    if (cr) cairo_destroy(cr);
-    if (surface) cairo_surface_destroy(surface);
-  }
-  Canvas(const Canvas&) = delete;
-  Canvas& operator=(const Canvas&) = delete;
-  void finish() {
-    check(cairo_status(cr), "drawing failed");
-    cairo_surface_finish(surface);
-    check(cairo_surface_status(surface), "cannot finish the surface");
-  }
-};
+constexpr const char* kWho = "diff plot";  // prefixes Cairo's errors
 
 }  // namespace
 
@@ -468,32 +435,17 @@ std::optional<DiffPlotFormat> diff_plot_format(const std::string& path) {
 }
 
 std::string render_diff_plot(const DiffPlotInput& input, DiffPlotFormat format) {
-  std::string bytes;
-  if (format == DiffPlotFormat::Png) {
-    const int w = static_cast<int>(std::lround(kPageWidth * kDiffPngPixelsPerPoint));
-    const int h = static_cast<int>(std::lround(kPageHeight * kDiffPngPixelsPerPoint));
-    Canvas c(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h));
-    cairo_scale(c.cr, kDiffPngPixelsPerPoint, kDiffPngPixelsPerPoint);
-    draw_page(c.cr, input);
-    check(cairo_status(c.cr), "drawing failed");
-    cairo_surface_flush(c.surface);
-    check(cairo_surface_write_to_png_stream(c.surface, append, &bytes), "cannot encode the PNG");
-    return bytes;
+  const auto draw = [&input](canvas::Canvas& c) { draw_page(c.cr(), input); };
+  switch (format) {
+    case DiffPlotFormat::Png: {
+      const int w = static_cast<int>(std::lround(kPageWidth * kDiffPngPixelsPerPoint));
+      const int h = static_cast<int>(std::lround(kPageHeight * kDiffPngPixelsPerPoint));
+      return canvas::png_bytes(w, h, kDiffPngPixelsPerPoint, kWho, draw);
+    }
+    case DiffPlotFormat::Svg: return canvas::svg_bytes(kPageWidth, kPageHeight, kWho, draw);
+    case DiffPlotFormat::Pdf: break;
   }
-  if (format == DiffPlotFormat::Svg) {
-    Canvas c(cairo_svg_surface_create_for_stream(append, &bytes, kPageWidth, kPageHeight));
-    cairo_svg_surface_set_document_unit(c.surface, CAIRO_SVG_UNIT_PT);
-    draw_page(c.cr, input);
-    c.finish();
-    return bytes;
-  }
-  Canvas c(cairo_pdf_surface_create_for_stream(append, &bytes, kPageWidth, kPageHeight));
-  cairo_pdf_surface_set_metadata(c.surface, CAIRO_PDF_METADATA_TITLE, ("kerf diff: " + input.source.log_file).c_str());
-  cairo_pdf_surface_set_metadata(c.surface, CAIRO_PDF_METADATA_CREATOR, "kerf");
-  draw_page(c.cr, input);
-  cairo_show_page(c.cr);
-  c.finish();
-  return bytes;
+  return canvas::pdf_bytes(kPageWidth, kPageHeight, "kerf diff: " + input.source.log_file, kWho, draw);
 }
 
 void write_diff_plot(const std::string& path, const DiffPlotInput& input) {

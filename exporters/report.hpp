@@ -146,7 +146,8 @@ ReportColour report_colour(char what);
 inline constexpr double kPngPixelsPerPoint = 2.0;
 
 // A point of a loop at arc length s from its first vertex (wrapping), and the stretch of
-// the loop from s0 to s1 (s1 < s0 wraps; s1 == s0 with full > 0 is the whole loop).
+// the loop from s0 to s1 (s1 < s0 wraps; s1 == s0 with a length over half the loop is the
+// whole loop). Both are exporters/loop_arc.hpp's, shared with kerf view.
 geometry::Point point_at(const geometry::Polyline& loop, double s);
 geometry::Polyline stretch(const geometry::Polyline& loop, double s0, double s1, double length);
 

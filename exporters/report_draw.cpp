@@ -4,6 +4,7 @@
 // legible.
 #include "exporters/report_draw.hpp"
 
+#include "exporters/cairo_text.hpp"
 #include "exporters/palette.hpp"
 
 #include <algorithm>
@@ -55,8 +56,6 @@ constexpr double kUnreachableWidth = 10.0;
 constexpr double kArrowSpacing = 95.0;
 constexpr double kArrowSize = 5.5;
 constexpr double kMinStep = 0.3;  // drop page points closer than this: size follows the page
-
-const char* kFont = "DejaVu Sans";
 
 using palette::type_colour;
 
@@ -146,7 +145,12 @@ BBox everything(const ReportInput& in) {
 
 // ---- Cairo helpers ----
 
-void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+using typeset::Align;  // exporters/cairo_text.hpp: the diff plot sets type the same way
+using typeset::colour;
+using typeset::font;
+using typeset::label;
+using typeset::text;
+using typeset::text_width;
 
 Polyline to_page(const Polyline& pts, const Xform& t, bool closed) {
   Polyline out;
@@ -252,46 +256,6 @@ void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double 
 }
 
 // ---- text ----
-
-void font(cairo_t* cr, double size, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double text_width(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
-}
-
-enum class Align { Left, Centre, Right };
-
-// Text with its baseline at y; returns the advance.
-double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left) {
-  const double w = text_width(cr, s);
-  if (a == Align::Centre) x -= 0.5 * w;
-  if (a == Align::Right) x -= w;
-  colour(cr, c);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-  return w;
-}
-
-// Text over the drawing, with a white halo so it reads over any line.
-void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left) {
-  const double w = text_width(cr, s);
-  if (a == Align::Centre) x -= 0.5 * w;
-  if (a == Align::Right) x -= w;
-  cairo_move_to(cr, x, y);
-  cairo_text_path(cr, s.c_str());
-  colour(cr, kWhite);
-  cairo_set_line_width(cr, 2.4);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
-  colour(cr, c);
-  cairo_move_to(cr, x, y);
-  cairo_show_text(cr, s.c_str());
-}
 
 // Splits s into lines no wider than `width` at the current font.
 std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width) {

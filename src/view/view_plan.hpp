@@ -82,7 +82,8 @@ ViewPlan parse_view_plan(const std::string& json_text, const std::string& where)
 ViewPlan read_view_plan(const std::string& path);
 
 // The stretch of a closed loop from arc length s0 to s1 (s1 < s0 wraps past the first
-// vertex; s1 == s0 with length > 0 is the whole loop), as a polyline with both ends on it.
+// vertex; s1 == s0 with a length over half the loop is the whole loop), as a polyline with
+// both ends on it: exporters/loop_arc.hpp, the rule the plan report draws by.
 Polyline loop_stretch(const Polyline& loop, double s0, double s1, double length);
 
 }  // namespace kerf::view
