@@ -42,3 +42,9 @@ kerf_library(kerf_format_profile
 
 kerf_library(kerf_format_atomic
   SOURCES atomic_file.cpp)
+
+# kerf-run's run log and kerf-sim's truth log (docs/executor.md): the status words and the
+# reader. No geometry, so kerf-run, kerf diff and kerf view share it without CGAL.
+kerf_library(kerf_format_run_log
+  SOURCES run_log.cpp
+  PUBLIC_DEPS kerf_format_base)

@@ -193,7 +193,7 @@ void Loop::log_row(RunRow row) {
   }
   if (row.solve_ms > 0) solve_ms_.push_back(row.solve_ms);
   p_.status_line.update({row.progress, p_.reference.end_time(), row.section, row.kind, row.cross_track,
-                         summary_.peak_cross_track, std::string(status_word(row.status)).c_str()});
+                         summary_.peak_cross_track, std::string(formats::status_name(row.status)).c_str()});
 }
 
 void Loop::stop(const Fault& fault) {
@@ -313,7 +313,7 @@ RunSummary Executor::run(double start_progress, bool resumed) {
 }
 
 std::string summary_json(const RunSummary& s) {
-  std::string out = "{\"status\": \"" + std::string(status_word(s.status)) + "\", \"reason\": \"";
+  std::string out = "{\"status\": \"" + std::string(formats::status_name(s.status)) + "\", \"reason\": \"";
   for (char c : s.reason) {
     if (c == '"' || c == '\\') out += '\\';
     out += c;
@@ -324,8 +324,8 @@ std::string summary_json(const RunSummary& s) {
                 "\"solve_p50_ms\": %.3f, \"solve_p99_ms\": %.3f, \"counts\": {",
                 s.duration, s.progress, s.peak_cross_track, s.rms_cross_track, s.solve_p50_ms, s.solve_p99_ms);
   out += buf;
-  for (int i = 0; i < kRunStatusCount; ++i) {
-    out += (i ? ", \"" : "\"") + std::string(status_word(static_cast<RunStatus>(i))) + "\": " + std::to_string(s.counts[static_cast<size_t>(i)]);
+  for (size_t i = 0; i < kRunStatusCount; ++i) {
+    out += (i ? ", \"" : "\"") + std::string(formats::status_name(static_cast<RunStatus>(i))) + "\": " + std::to_string(s.counts[i]);
   }
   return out + "}}";
 }

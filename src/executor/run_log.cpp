@@ -36,13 +36,13 @@ void RunLog::row(const RunRow& r) {
   std::snprintf(buf, sizeof buf,
                 "%.4f,%.4f,%.4f,%.6f,%.4f,%.4f,%.6f,%.3f,%.3f,%.0f,%.0f,%.4f,%.3f,%s,%.4f,%d,%c", r.t,
                 r.x_ref, r.y_ref, r.theta_ref, r.x, r.y, r.theta, r.ul_ff, r.ur_ff, r.ul, r.ur,
-                r.cross_track, r.solve_ms, std::string(status_word(r.status)).c_str(), r.progress,
+                r.cross_track, r.solve_ms, std::string(formats::status_name(r.status)).c_str(), r.progress,
                 r.section, r.kind);
   line(buf);
 }
 
 void RunLog::stopped(RunStatus status, const std::string& message) {
-  comment("stopped " + std::string(status_word(status)) + ": " + message);
+  comment("stopped " + std::string(formats::status_name(status)) + ": " + message);
 }
 
 namespace {
@@ -96,7 +96,7 @@ LoggedRun read_run_log(const std::string& path) {
     run.y = number(path, n, f[5]);
     run.theta = number(path, n, f[6]);
     run.last_progress = number(path, n, f[14]);
-    const auto status = status_from_word(f[13]);
+    const auto status = formats::parse_status(f[13]);
     if (!status) throw formats::InputError(path, "line " + std::to_string(n), "unknown status " + f[13]);
     run.last_status = *status;
     ++run.rows;

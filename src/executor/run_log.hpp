@@ -9,9 +9,14 @@
 #include <cstdio>
 #include <string>
 
-#include "executor/run_status.hpp"
+#include "formats/run_log.hpp"
 
 namespace kerf::executor {
+
+// The row statuses and their words are the log format's (formats/run_log.hpp).
+using formats::is_stop;
+using formats::kRunStatusCount;
+using formats::RunStatus;
 
 inline constexpr const char* kRunLogHeader =
     "t,x_ref,y_ref,theta_ref,x,y,theta,ul_ff,ur_ff,ul,ur,cross_track,solve_ms,status,progress,section,kind";

@@ -122,7 +122,7 @@ int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory pl
   char buf[200];
   std::snprintf(buf, sizeof buf, " after %.1f s (plan at %.1f of %.1f s); cross-track peak %.2f mm, RMS %.2f mm", s.duration,
                 s.progress, reference.end_time(), s.peak_cross_track, s.rms_cross_track);
-  std::cerr << "kerf-run: " << status_word(s.status) << ": " << s.reason << buf << "\n";
+  std::cerr << "kerf-run: " << formats::status_name(s.status) << ": " << s.reason << buf << "\n";
   return s.status == RunStatus::Done ? 0 : 1;
 }
 

@@ -1,5 +1,6 @@
 # kerf view (docs/report.md, "Viewer"): plan.json, trajectory and run log to one HTML page.
-# Reads kerf's own files only: no CGAL, no planner.
+# Reads kerf's own files only (logs through kerf_format_run_log, matched by kerf_diff): no CGAL,
+# no planner.
 set(KERF_VIEW_PAGE_HTML ${CMAKE_CURRENT_SOURCE_DIR}/page/viewer.html)
 set(KERF_VIEW_PAGE_JS ${CMAKE_CURRENT_SOURCE_DIR}/page/viewer.js)
 set(KERF_VIEW_PAGE_CSS ${CMAKE_CURRENT_SOURCE_DIR}/page/viewer.css)
@@ -16,5 +17,5 @@ add_custom_command(
 kerf_library(kerf_view
   SOURCES view_plan.cpp decimate.cpp run_log.cpp view_data.cpp view_json.cpp view_html.cpp
           ${KERF_VIEW_ASSETS}
-  PUBLIC_DEPS kerf_format_trajectory kerf_format_base kerf_format_atomic
-  PRIVATE_DEPS nlohmann_json::nlohmann_json kerf_plan_json_read)
+  PUBLIC_DEPS kerf_format_trajectory kerf_format_run_log kerf_format_base kerf_format_atomic
+  PRIVATE_DEPS kerf_diff nlohmann_json::nlohmann_json)

@@ -1,7 +1,7 @@
-// A logged run for the viewer: a kerf-run log or a kerf-sim truth log (docs/executor.md),
-// read by column name, with every row's cross-track error and the plan time it stands for.
-// A kerf-run log carries both; a truth log has neither, so they are measured here against the
-// planned trajectory. It does NOT judge the run (kerf diff does): it only prepares the display.
+// A logged run for the viewer: a kerf-run log or a kerf-sim truth log (docs/executor.md), read
+// by formats/run_log.hpp, with every row's cross-track error and the plan time it stands for.
+// A kerf-run log carries both; a truth log has neither, so they are measured against the
+// planned trajectory by kerf diff's matcher (diff/match.hpp). It does NOT judge the run (kerf diff does): it only prepares the display.
 #pragma once
 
 #include <string>
@@ -46,7 +46,8 @@ inline constexpr size_t kWorstSpots = 8;
 inline constexpr double kWorstSeparation = 5.0;  // s
 
 // Reads the log at `path`; `plan` is the trajectory it ran (for truth logs' cross-track and
-// progress). Throws formats::InputError naming the file, the line and the reason.
+// progress). Rows without a pose (a run log's rows before the first pose) are not shown.
+// Throws formats::InputError naming the file, the line and the reason.
 RunLog read_run_log(const std::string& path, const formats::Trajectory& plan);
 
 }  // namespace kerf::view

@@ -1,6 +1,7 @@
-# kerf diff (docs/diff.md): figures on synthetic logs with known answers, the log reader.
+# kerf diff (docs/diff.md): figures on synthetic logs with known answers, and the log reader
+# (formats/run_log.hpp, kerf_format_run_log) on the same synthetic logs.
 kerf_test(kerf_diff_test SOURCES diff_test.cpp log_reader_test.cpp
-  DEPS kerf_diff kerf_format_trajectory)
+  DEPS kerf_diff kerf_format_run_log kerf_format_trajectory)
 
 # The real `kerf` binary, run as a process.
 kerf_test(kerf_diff_cli_test SOURCES diff_cli_test.cpp

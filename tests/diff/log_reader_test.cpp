@@ -1,4 +1,4 @@
-// The log reader: both kinds told apart by their headers, truncated logs read to their last
+// The log reader (formats/run_log.hpp): both kinds told apart by their headers, truncated logs read to their last
 // whole line with a warning, logs of other programs and damaged rows refused with the file,
 // line and reason.
 #include <gtest/gtest.h>
@@ -6,15 +6,15 @@
 #include <filesystem>
 #include <fstream>
 
-#include "diff/log.hpp"
+#include "formats/run_log.hpp"
 #include "tests/diff/synthetic.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 namespace td = kerf::test::diff;
-using kerf::diff::LogKind;
-using kerf::diff::read_log;
+using kerf::formats::LogKind;
+using kerf::formats::read_log;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -62,7 +62,7 @@ TEST(DiffLogReader, ReadsARunLogWithItsComments) {
   EXPECT_DOUBLE_EQ(log.rows[3].ul_ff, 10.0);
   EXPECT_DOUBLE_EQ(log.rows[3].ul_cmd, 15.0);
   EXPECT_DOUBLE_EQ(log.rows[3].solve_ms, 2.5);
-  EXPECT_EQ(log.rows[4].status, kerf::diff::RunStatus::Bump);
+  EXPECT_EQ(log.rows[4].status, kerf::formats::RunStatus::Bump);
   EXPECT_TRUE(std::isnan(log.rows[0].ul_actual));
   ASSERT_EQ(log.stops.size(), 1u);
   EXPECT_EQ(log.stops[0].reason, "bump");
@@ -81,7 +81,7 @@ TEST(DiffLogReader, ReadsATruthLog) {
   EXPECT_DOUBLE_EQ(log.rows[2].ul_actual, 14.0);  // the truth log's ul is the actual speed
   EXPECT_DOUBLE_EQ(log.rows[2].ul_cmd, 10.0);
   EXPECT_TRUE(std::isnan(log.rows[2].ul_ff));
-  EXPECT_EQ(log.rows[2].mode, kerf::diff::OiMode::Full);
+  EXPECT_EQ(log.rows[2].mode, kerf::formats::OiMode::Full);
 }
 
 TEST(DiffLogReader, ATruncatedLogIsReadToItsLastWholeLine) {
@@ -170,14 +170,41 @@ TEST(DiffLogReader, DamagedRunLogsNameTheLineAndTheReason) {
 }
 
 TEST(DiffLogReader, StatusWordsRoundTrip) {
-  for (size_t i = 0; i < kerf::diff::kRunStatusCount; ++i) {
-    const auto s = static_cast<kerf::diff::RunStatus>(i);
-    EXPECT_EQ(kerf::diff::parse_status(kerf::diff::status_name(s)), s);
+  for (size_t i = 0; i < kerf::formats::kRunStatusCount; ++i) {
+    const auto s = static_cast<kerf::formats::RunStatus>(i);
+    EXPECT_EQ(kerf::formats::parse_status(kerf::formats::status_name(s)), s);
   }
-  EXPECT_FALSE(kerf::diff::parse_status("OK").has_value());
-  EXPECT_FALSE(kerf::diff::is_stop(kerf::diff::RunStatus::Hold));
-  EXPECT_TRUE(kerf::diff::is_stop(kerf::diff::RunStatus::Done));
-  EXPECT_TRUE(kerf::diff::is_stop(kerf::diff::RunStatus::Watchdog));
+  EXPECT_FALSE(kerf::formats::parse_status("OK").has_value());
+  EXPECT_FALSE(kerf::formats::is_stop(kerf::formats::RunStatus::Hold));
+  EXPECT_TRUE(kerf::formats::is_stop(kerf::formats::RunStatus::Done));
+  EXPECT_TRUE(kerf::formats::is_stop(kerf::formats::RunStatus::Watchdog));
+}
+
+TEST(DiffLogReader, RunLogKeepsTheReferenceCrossTrackAndProgress) {
+  const td::TempDir d("columns");
+  const fs::path p = d / "run.csv";
+  spit(p,
+       "# kerf-run-log 1\n"
+       "t,x_ref,y_ref,theta_ref,x,y,theta,ul_ff,ur_ff,ul,ur,cross_track,solve_ms,status,progress,section,kind\n"
+       "0.1,1.5,2.5,0.25,1,2,0.2,0,0,0,0,-0.75,1,ok,3.5,0,O\n");
+  const auto log = read_log(p.string());
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(log.rows[0].x_ref, 1.5);
+  EXPECT_DOUBLE_EQ(log.rows[0].y_ref, 2.5);
+  EXPECT_DOUBLE_EQ(log.rows[0].theta_ref, 0.25);
+  EXPECT_DOUBLE_EQ(log.rows[0].cross_track, -0.75);
+  EXPECT_DOUBLE_EQ(log.rows[0].progress, 3.5);
+  // Without the extra columns there is no progress.
+  spit(p, "# kerf-run-log 1\nt,x_ref,y_ref,theta_ref,x,y,theta,ul_ff,ur_ff,ul,ur,cross_track,solve_ms,status\n"
+          "0.1,1.5,2.5,0.25,1,2,0.2,0,0,0,0,-0.75,1,ok\n");
+  EXPECT_TRUE(std::isnan(read_log(p.string()).rows.at(0).progress));
+}
+
+TEST(DiffLogReader, ModeWords) {
+  EXPECT_STREQ(kerf::formats::mode_name(kerf::formats::OiMode::Off), "off");
+  EXPECT_STREQ(kerf::formats::mode_name(kerf::formats::OiMode::Passive), "passive");
+  EXPECT_STREQ(kerf::formats::mode_name(kerf::formats::OiMode::Safe), "safe");
+  EXPECT_STREQ(kerf::formats::mode_name(kerf::formats::OiMode::Full), "full");
 }
 
 }  // namespace

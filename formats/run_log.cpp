@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "diff/log.hpp"
+#include "formats/run_log.hpp"
 
-namespace kerf::diff {
+#include "formats/input_error.hpp"
+
+namespace kerf::formats {
 namespace {
 
 constexpr const char* kStatusNames[kRunStatusCount] = {
@@ -23,8 +25,9 @@ constexpr std::string_view kStoppedPrefix = "# stopped ";
 constexpr std::string_view kProgramPrefix = "# program ";
 
 // Run-log columns the figures use (positions in kRunLogHeader).
-enum RunColumn : size_t { kRunT = 0, kRunX = 4, kRunY = 5, kRunTheta = 6, kRunUlFf = 7, kRunUrFf = 8,
-                          kRunUl = 9, kRunUr = 10, kRunSolve = 12, kRunStatus = 13 };
+enum RunColumn : size_t { kRunT = 0, kRunXRef = 1, kRunYRef = 2, kRunThetaRef = 3, kRunX = 4, kRunY = 5,
+                          kRunTheta = 6, kRunUlFf = 7, kRunUrFf = 8, kRunUl = 9, kRunUr = 10,
+                          kRunCrossTrack = 11, kRunSolve = 12, kRunStatus = 13 };
 
 bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
@@ -58,7 +61,7 @@ bool parse_number(std::string_view s, double& v) {
 class LineSource {
  public:
   explicit LineSource(const std::string& path) : in_(path, std::ios::binary) {
-    if (!in_) throw formats::InputError(path, "", "cannot open the log");
+    if (!in_) throw InputError(path, "", "cannot open the log");
     in_.seekg(0, std::ios::end);
     size_ = static_cast<size_t>(std::max<std::streamoff>(0, in_.tellg()));
     in_.seekg(0, std::ios::beg);
@@ -111,6 +114,7 @@ std::string at_line(size_t n) { return "line " + std::to_string(n); }
 struct Columns {
   size_t count = 0;
   std::optional<size_t> ul_cmd, ur_cmd, mode;  // truth log, found by name
+  std::optional<size_t> progress;              // run log's extra column, found by name
 };
 
 std::optional<OiMode> parse_mode(std::string_view w) {
@@ -143,7 +147,7 @@ class Reader {
 
  private:
   [[noreturn]] void fail(size_t line, const std::string& reason) const {
-    throw formats::InputError(log_.path, at_line(line), reason);
+    throw InputError(log_.path, at_line(line), reason);
   }
 
   void comment(const std::string& line) {
@@ -182,6 +186,8 @@ class Reader {
     if (log_.kind == LogKind::Run) {
       if (!starts_with(line, kRunLogHeader) || (line.size() > kRunLogHeader.size() && line[kRunLogHeader.size()] != ','))
         fail(source_.number(), "a kerf-run log needs the header " + std::string(kRunLogHeader) + ", not " + shown(line));
+      for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == "progress") columns_.progress = i;
       return;
     }
     const bool truth = starts_with(line, kTruthLogHeader) &&
@@ -217,6 +223,11 @@ class Reader {
     r.ul_cmd = number(kRunUl, true, "ul");
     r.ur_cmd = number(kRunUr, true, "ur");
     r.solve_ms = number(kRunSolve, true, "solve_ms");
+    r.x_ref = number(kRunXRef, true, "x_ref");
+    r.y_ref = number(kRunYRef, true, "y_ref");
+    r.theta_ref = number(kRunThetaRef, true, "theta_ref");
+    r.cross_track = number(kRunCrossTrack, true, "cross_track");
+    if (columns_.progress) r.progress = number(*columns_.progress, true, "progress");
     const auto status = parse_status(fields_[kRunStatus]);
     if (!status) fail(source_.number(), "unknown status " + shown(fields_[kRunStatus]));
     r.status = *status;
@@ -293,6 +304,11 @@ std::optional<RunStatus> parse_status(std::string_view word) {
   return std::nullopt;
 }
 
+const char* mode_name(OiMode mode) {
+  constexpr const char* kModeNames[] = {"off", "passive", "safe", "full"};  // OiMode's order
+  return kModeNames[static_cast<size_t>(mode)];
+}
+
 bool is_stop(RunStatus status) { return static_cast<size_t>(status) >= static_cast<size_t>(RunStatus::Done); }
 
 std::string describe_foreign(std::string_view first) {
@@ -317,4 +333,4 @@ std::string describe_foreign(std::string_view first) {
 
 Log read_log(const std::string& path) { return Reader(path).read(); }
 
-}  // namespace kerf::diff
+}  // namespace kerf::formats
