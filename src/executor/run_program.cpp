@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -79,6 +80,18 @@ void write_log_head(RunLog& log, const RunOptions& o, const std::string& sha, co
   log.header();
 }
 
+// The log (and with --sim the truth log) must be writable before anything starts: a missing
+// folder found only once the simulator or the robot is up gives a confusing message. Checked
+// without opening the file, so a run that cannot start clobbers no earlier log.
+void check_log_folder(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw formats::WriteError(path, "no such folder: " + folder.string());
+  if (::access(folder.c_str(), W_OK) != 0) throw formats::WriteError(path, "the folder is not writable");
+}
+
 // Everything after the inputs are read: the sim, the link, the loop.
 int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory plan, const std::string& sha,
           const std::optional<LoggedRun>& resumed, const std::atomic<int>& signal) {
@@ -149,6 +162,7 @@ int run_program(const RunOptions& o, const std::atomic<int>& signal) {
       if (resumed->last_status == RunStatus::Done)
         throw formats::InputError(*o.resume, "", "that run finished: nothing to resume");
     }
+    check_log_folder(o.log);
     return drive(o, profile, std::move(plan), sha, resumed, signal);
   } catch (const formats::InputError& e) {
     std::cerr << "kerf-run: " << e.what() << "\n";

@@ -249,3 +249,12 @@ TEST(RunUsage, MissingRobotIsAnError) {
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("no-such-tty"), std::string::npos) << r.out;
 }
+
+TEST(RunUsage, LogInAMissingFolderIsRefusedBeforeTheSimulatorStarts) {
+  const Paths p = paths("nofolder");
+  const std::string log = p.dir + "/no-such-folder/run.log.csv";
+  const auto r = run_process("KERF_SIM=" + kSim + " " + kRun + " " + kPlan + " --sim --log " + log);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("no such folder"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("kerf-sim"), std::string::npos) << "the simulator was started: " << r.out;
+}
