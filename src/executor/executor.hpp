@@ -5,10 +5,10 @@
 //
 // How to use it:
 //   1. Open the link, the pose feed and the log; build a Reference and a Controller.
-//   2. Executor ex(parts, settings); RunSummary s = ex.run(start_progress);
+//   2. Executor ex(parts, t_offset); RunSummary s = ex.run(start_progress, resumed);
 //   3. s.status is Done for a whole program, else the stop that ended it.
 // The loop reads time only from parts.clock. It does not parse files or command lines,
-// and does not start kerf-sim (kerf_run_main.cpp and sim_child.hpp do).
+// and does not start kerf-sim (run_program.cpp and sim_child.hpp do).
 #pragma once
 
 #include <array>
