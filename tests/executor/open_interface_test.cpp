@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "executor/open_interface.hpp"
+#include "tests/executor/stream_frame.hpp"
 
 namespace oi = kerf::executor::oi;
 
@@ -32,21 +33,11 @@ TEST(RunOpenInterface, DriveDirectClampsTo500) {
   EXPECT_EQ(b[4], 0x0C);
 }
 
-namespace {
-// A stream frame for packets 7 and 14 with a correct checksum.
-std::vector<uint8_t> frame(uint8_t p7, uint8_t p14) {
-  std::vector<uint8_t> f{19, 4, 7, p7, 14, p14};
-  unsigned sum = 0;
-  for (uint8_t b : f) sum += b;
-  f.push_back(static_cast<uint8_t>((256 - (sum & 0xFF)) & 0xFF));
-  return f;
-}
-}  // namespace
 
 TEST(RunOpenInterface, DecodesFramesAcrossChunks) {
   oi::StreamDecoder d;
-  std::vector<uint8_t> bytes = frame(0, 0);
-  const auto second = frame(0x01 | 0x08, 0x10);  // bump right, drop left, left overcurrent
+  std::vector<uint8_t> bytes = kerf::test::stream_frame(0, 0);
+  const auto second = kerf::test::stream_frame(0x01 | 0x08, 0x10);  // bump right, drop left, left overcurrent
   bytes.insert(bytes.end(), second.begin(), second.end());
   const auto a = d.feed(std::span(bytes).first(4));
   EXPECT_TRUE(a.empty());
@@ -63,12 +54,12 @@ TEST(RunOpenInterface, DecodesFramesAcrossChunks) {
 
 TEST(RunOpenInterface, RejectsBadChecksumAndResynchronises) {
   oi::StreamDecoder d;
-  std::vector<uint8_t> bad = frame(0x02, 0);
+  std::vector<uint8_t> bad = kerf::test::stream_frame(0x02, 0);
   bad.back() ^= 0x01;  // break the checksum
   std::vector<uint8_t> bytes{0x55, 0x13};  // noise, including a stray header byte
   bytes.insert(bytes.end(), bad.begin(), bad.end());
   // The stream goes on: a stray 19 read as a header (n = 19) is judged once 22 bytes came.
-  const auto good = frame(0x02, 0x08);
+  const auto good = kerf::test::stream_frame(0x02, 0x08);
   for (int i = 0; i < 3; ++i) bytes.insert(bytes.end(), good.begin(), good.end());
   const auto frames = d.feed(bytes);
   ASSERT_EQ(frames.size(), 3u);

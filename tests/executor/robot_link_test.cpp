@@ -12,6 +12,7 @@
 
 #include "executor/robot_link.hpp"
 #include "executor/watchdog.hpp"
+#include "tests/executor/stream_frame.hpp"
 
 using namespace kerf::executor;
 
@@ -43,13 +44,6 @@ struct Pty {
   }
 };
 
-std::vector<uint8_t> frame(uint8_t p7, uint8_t p14) {
-  std::vector<uint8_t> f{19, 4, 7, p7, 14, p14};
-  unsigned sum = 0;
-  for (uint8_t b : f) sum += b;
-  f.push_back(static_cast<uint8_t>((256 - (sum & 0xFF)) & 0xFF));
-  return f;
-}
 
 }  // namespace
 
@@ -92,8 +86,8 @@ TEST(RunRobotLink, ReadsTheSensorStream) {
   SerialPort port(pty.device, 57600);
   RobotLink link(port, LinkSettings{}, clock);
   link.start();
-  std::vector<uint8_t> bytes = frame(0, 0);
-  const auto bump = frame(0x02, 0x08);  // left bumper, right wheel overcurrent
+  std::vector<uint8_t> bytes = kerf::test::stream_frame(0, 0);
+  const auto bump = kerf::test::stream_frame(0x02, 0x08);  // left bumper, right wheel overcurrent
   bytes.insert(bytes.end(), bump.begin(), bump.end());
   ASSERT_EQ(::write(pty.master, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   SensorReport r;
