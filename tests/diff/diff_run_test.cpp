@@ -57,7 +57,10 @@ TEST(DiffRun, TheLogsOfARealRun) {
   ASSERT_TRUE(std::filesystem::exists(truth)) << run.out;
   const bool whole = run.status == 0;
   for (const auto& [file, kind] : {std::pair{log, "run"}, std::pair{truth, "truth"}}) {
-    const auto r = kerf::test::run_process(std::string(KERF_EXE) + " diff --json " + kPlan + " " + file + " -o " +
+    // Coverage within the same bound as the peak: a machine busy with builds can leave the
+    // robot more than the 1 mm default off for most of a lap (CI saw 15 %), but not 10 mm.
+    const auto r = kerf::test::run_process(std::string(KERF_EXE) + " diff --json --coverage-tol " +
+                                           std::to_string(kPeakWithinMm) + " " + kPlan + " " + file + " -o " +
                                            (dir / (std::string(kind) + ".png")).string());
     ASSERT_EQ(r.status, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
