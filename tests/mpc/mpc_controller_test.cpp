@@ -41,6 +41,24 @@ TEST(MpcController, AWarmStartTakesNoMoreIterationsThanTheColdOne) {
   EXPECT_NEAR(again.u[0].right, cold.u[0].right, 1e-9);
 }
 
+// A first solve at rest on a stop is optimal at its start and takes no iteration; the solve
+// after it must not reuse a factorisation that was never made (every solve of a run that
+// began on a stop once failed with Ipopt's INVALID_WARMSTART).
+TEST(MpcController, SolvesAfterAFirstSolveThatTookNoIteration) {
+  MpcController mpc(MpcConfig{});
+  const MpcConfig& c = mpc.config();
+  const auto at_rest = horizon(retrace_path(0.0, 10.0), 0.0, c.horizon, c.step);
+  const auto first = mpc.solve({0.0, 0.0, 0.0}, at_rest);
+  ASSERT_EQ(first.status, MpcStatus::Solved);
+  EXPECT_EQ(first.iterations, 0);
+  const auto moving = horizon(line_path(), 0.0, c.horizon, c.step);
+  for (int i = 0; i < 3; ++i) {
+    const auto next = mpc.solve({0.0, 2.0, 0.0}, moving);
+    ASSERT_EQ(next.status, MpcStatus::Solved) << i;
+    EXPECT_GT(next.iterations, 0) << i;
+  }
+}
+
 TEST(MpcController, AWrongHorizonLengthThrows) {
   MpcController mpc(MpcConfig{});
   const MpcConfig& c = mpc.config();

@@ -115,7 +115,7 @@ struct MpcController::Impl {
   CondensedCost cost;
   Ipopt::SmartPtr<MpcTnlp> tnlp;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  bool optimized_once = false;  // ReOptimizeTNLP needs one OptimizeTNLP first
+  bool optimized_once = false;  // ReOptimizeTNLP needs one OptimizeTNLP that factorised
   bool have_previous = false;   // prev_* hold the last usable solution
   std::vector<Motion> motions, prev_motions;
   std::vector<double> prev_x, prev_zl, prev_zu;  // in blade coordinates
@@ -152,7 +152,12 @@ Ipopt::ApplicationReturnStatus MpcController::Impl::run_ipopt() {
   try {
     const Ipopt::SmartPtr<Ipopt::TNLP> problem(Ipopt::GetRawPtr(tnlp));
     const auto status = optimized_once ? app->ReOptimizeTNLP(problem) : app->OptimizeTNLP(problem);
-    optimized_once = true;
+    // A solve that took no iteration (the start was already optimal, e.g. at rest on a stop)
+    // never factorised the system, and every ReOptimizeTNLP after it throws
+    // INVALID_WARMSTART: a run that began on a stop failed every solve that way.
+    const auto stats = app->Statistics();
+    if (Ipopt::IsValid(stats) && stats->IterationCount() > 0) optimized_once = true;
+    if (status == Ipopt::Unrecoverable_Exception) optimized_once = false;
     return status;
   } catch (...) {
     // Ipopt reports its own exceptions as statuses; anything else is a failed solve too.
