@@ -70,6 +70,12 @@ constexpr double kMmPerPx = 25.4 / 96.0;
 // Guards against `use` chains that multiply the drawing beyond reason ("billion laughs").
 constexpr size_t kMaxElements = 1'000'000;
 constexpr int kMaxUseDepth = 32;
+// libxml2 is run with XML_PARSE_HUGE (a 10^6-vertex outline is ~20 MB in one path
+// attribute, past libxml2's 10 MB default), so kerf sets its own limits instead
+// (docs/formats.md): the file size, and the element nesting depth, which bounds the
+// recursion of scan() and svg++'s traversal (libxml2's own HUGE depth limit is 2048).
+constexpr size_t kMaxSvgBytes = size_t{256} << 20;
+constexpr int kMaxElementDepth = 256;
 
 // ---------------------------------------------------------------------------------------
 // Small text helpers.
@@ -880,8 +886,9 @@ struct CtxtFree {
 
 std::unique_ptr<xmlDoc, DocFree> parse_xml(const std::string& path, const std::string& bytes) {
   if (bytes.empty()) throw InputError(path, "", "the file is empty");
-  if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
-    throw InputError(path, "", "the file is too large for an SVG reader");
+  if (bytes.size() > kMaxSvgBytes)
+    throw InputError(path, "", "the file is larger than kerf's SVG limit of " +
+                                   std::to_string(kMaxSvgBytes >> 20) + " MiB");
   xmlInitParser();
   std::unique_ptr<xmlParserCtxt, CtxtFree> ctxt(xmlNewParserCtxt());
   if (!ctxt) throw InputError(path, "", "cannot start the XML parser");
@@ -889,7 +896,8 @@ std::unique_ptr<xmlDoc, DocFree> parse_xml(const std::string& path, const std::s
   ctxt->_private = &errors;
   ctxt->sax->serror = collect_xml_error;
   // No network, no DTD loading, no entity substitution: a drawing needs none of them.
-  const int opts = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  const int opts = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOERROR |
+                   XML_PARSE_NOWARNING | XML_PARSE_HUGE;
   std::unique_ptr<xmlDoc, DocFree> doc(xmlCtxtReadMemory(
       ctxt.get(), bytes.data(), static_cast<int>(bytes.size()), path.c_str(), nullptr, opts));
   if (!errors.messages.empty() || !doc || !ctxt->wellFormed) {
@@ -902,14 +910,17 @@ std::unique_ptr<xmlDoc, DocFree> parse_xml(const std::string& path, const std::s
 }
 
 // Ids for `use`, and a namespace for hand-written files that forgot xmlns.
-void scan(xmlNode* node, xmlNs* adopt, Shared& shared) {
+void scan(xmlNode* node, xmlNs* adopt, Shared& shared, int depth = 0) {
   for (; node; node = node->next) {
     if (node->type != XML_ELEMENT_NODE) continue;
+    if (depth >= kMaxElementDepth)
+      throw InputError(shared.file, describe(node),
+                       "elements nested deeper than " + std::to_string(kMaxElementDepth));
     if (adopt && !node->ns) xmlSetNs(node, adopt);
     if (auto id = attribute(node, "id")) shared.ids.emplace(*id, node);
     if (in_svg_namespace(node) && local_name(node) == "style")
       shared.skip("<style> sheets not applied (classes that hide elements are ignored)", node);
-    scan(node->children, adopt, shared);
+    scan(node->children, adopt, shared, depth + 1);
   }
 }
 

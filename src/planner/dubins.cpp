@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -43,6 +44,34 @@ struct Tpq {
   double sum() const { return t + p + q; }
 };
 
+// Debug builds check, as OMPL does, that every closed form's word reaches its goal: a
+// tangency accepted within g.tol misses by up to tol, and each of the up to three arcs that
+// mod2pi snaps to a whole turn by up to kDubinsAngleSnap (in units of rho).
+constexpr double kReachRounding = 1e-12;  // trig and sums over <= 100 rho; dubins_test pins it
+void assert_reaches([[maybe_unused]] const Local& g, [[maybe_unused]] const char* letters,
+                    [[maybe_unused]] const Tpq& w) {
+#ifndef NDEBUG
+  if (!w.ok) return;
+  const double len[3] = {w.t, w.p, w.q};
+  double x = 0.0, y = 0.0, th = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    if (letters[i] == 'S') {
+      x += len[i] * std::cos(th);
+      y += len[i] * std::sin(th);
+      continue;
+    }
+    const double sigma = letters[i] == 'L' ? 1.0 : -1.0;
+    const double next = th + sigma * len[i];
+    x += sigma * (std::sin(next) - std::sin(th));
+    y += sigma * (std::cos(th) - std::cos(next));
+    th = next;
+  }
+  const double slack = 4.0 * std::max(g.tol, kDubinsAngleSnap) + kReachRounding * (1.0 + w.sum());
+  assert(std::hypot(x - g.x, y - g.y) <= slack && "dubins: the word misses its goal");
+  assert(std::abs(std::remainder(th - g.phi, kTwoPi)) <= slack && "dubins: wrong end heading");
+#endif
+}
+
 // Centre line from the start's left circle (0, 1) to one of the goal's circles. Plain
 // sqrt, not hypot: normalized coordinates cannot overflow.
 struct CentreLine {
@@ -60,8 +89,10 @@ CentreLine to_goal_right(const Local& g) {
 // LSL: outer tangent between the two left circles; its length is the centre distance.
 // angle = atan2 of the centre line (shared with LRL).
 Tpq lsl(const Local& g, const CentreLine& v, double angle) {
-  if (v.d <= g.tol) return {mod2pi(g.phi), 0.0, 0.0, true};  // same circle: one arc
-  return {mod2pi(angle), v.d, mod2pi(g.phi - angle), true};
+  const Tpq w = v.d <= g.tol ? Tpq{mod2pi(g.phi), 0.0, 0.0, true}  // same circle: one arc
+                             : Tpq{mod2pi(angle), v.d, mod2pi(g.phi - angle), true};
+  assert_reaches(g, "LSL", w);
+  return w;
 }
 
 // LSR: inner tangent from the start's left circle to the goal's right circle. In the
@@ -71,7 +102,9 @@ Tpq lsr(const Local& g, const CentreLine& v) {
   if (v.d < 2.0 - g.tol) return {};
   const double p = std::sqrt(std::max(0.0, (v.d - 2.0) * (v.d + 2.0)));
   const double psi = std::atan2(2.0 * v.vx + p * v.vy, p * v.vx - 2.0 * v.vy);
-  return {mod2pi(psi), p, mod2pi(psi - g.phi), true};
+  const Tpq w{mod2pi(psi), p, mod2pi(psi - g.phi), true};
+  assert_reaches(g, "LSR", w);
+  return w;
 }
 
 // LRL: a middle right circle touching both left circles has its centre 2 from each, at
@@ -90,6 +123,7 @@ Tpq lrl(const Local& g, const CentreLine& v, double angle) {
     w.ok = true;
     if (!best.ok || w.sum() < best.sum()) best = w;
   }
+  assert_reaches(g, "LRL", best);
   return best;
 }
 
@@ -102,19 +136,99 @@ Tpq solve(const Local& g, DubinsWord word) {
   return word == DubinsWord::LSL || word == DubinsWord::RSR ? lsl(h, v, angle) : lrl(h, v, angle);
 }
 
-// All six words, indexed as DubinsWord, sharing the centre lines.
-std::array<Tpq, 6> solve_all(const Local& g) {
-  std::array<Tpq, 6> out;
-  for (const bool mirror : {false, true}) {
-    const Local h = mirror ? g.mirrored() : g;
-    const CentreLine v = to_goal_left(h);
-    const double angle = std::atan2(v.vy, v.vx);
-    out[static_cast<std::size_t>(mirror ? DubinsWord::RSR : DubinsWord::LSL)] = lsl(h, v, angle);
-    out[static_cast<std::size_t>(mirror ? DubinsWord::RLR : DubinsWord::LRL)] = lrl(h, v, angle);
-    out[static_cast<std::size_t>(mirror ? DubinsWord::RSL : DubinsWord::LSR)] =
-        lsr(h, to_goal_right(h));
+// The shortest word without solving every word: each word gets a lower bound on its
+// normalized length from quantities it needs anyway (centre distances, the heading change),
+// words are solved in increasing order of bound, and a word whose bound exceeds the best
+// length found is skipped, saving its atan2. Bounds (r = mod2pi of the word's heading change):
+//   CSC: t + q is congruent to r (LSL) or t - q is (LSR), so t + q >= r resp. min(r, 2pi - r);
+//   CCC: the middle arc pi -+ 2 alpha >= 2 asin(d / 4) >= d / 2.
+// kBoundSlack covers what breaks the congruence: up to three arcs snapped by
+// kDubinsAngleSnap, and rounding of sums of <= 100 rho. With it a skipped word is strictly
+// longer than the best, so the result, ties included (lowest DubinsWord wins), is the one
+// solving all six gives; dubins_test's comparison with dubins_path per word pins that.
+constexpr double kBoundSlack = 1e-8;
+
+double csc_arc_bound(double r, bool same_side) {
+  if (!same_side) return std::max(0.0, std::min(r, kTwoPi - r) - kBoundSlack);
+  return r >= kTwoPi - kBoundSlack ? 0.0 : std::max(0.0, r - kBoundSlack);
+}
+
+// Quadrants of angles in [0, 2 pi), counted from +x, only where the angle is more than
+// kQuadrantMargin (relative) from an axis; -1 where it is not.
+constexpr double kQuadrantMargin = 1e-6;
+int quadrant(const CentreLine& v) {
+  const double m = kQuadrantMargin * v.d;
+  if (std::abs(v.vx) <= m || std::abs(v.vy) <= m) return -1;
+  return v.vy > 0 ? (v.vx > 0 ? 0 : 1) : (v.vx < 0 ? 2 : 3);
+}
+int quadrant(double r) {
+  const double k = std::floor(r * (2.0 / kPi));
+  return std::abs(r - k * 0.5 * kPi) <= kQuadrantMargin || std::abs(r - (k + 1) * 0.5 * kPi) <= kQuadrantMargin
+             ? -1
+             : static_cast<int>(k);
+}
+
+// LSL (and, mirrored, RSR): t + q is r when the centre line's angle a = t is at most r, and
+// r + 2 pi when a > r; where the quadrants tell a > r clearly, the bound takes the extra turn.
+double lsl_bound(const CentreLine& v, double r, double tol) {
+  if (v.d <= tol) return csc_arc_bound(r, true);
+  const int qa = quadrant(v), qr = quadrant(r);
+  const bool extra_turn = qa >= 0 && qr >= 0 && qa > qr;
+  return v.d + (extra_turn ? r + kTwoPi - kBoundSlack : csc_arc_bound(r, true));
+}
+
+struct Candidate {
+  double bound;
+  DubinsWord word;
+};
+
+struct BestWord {
+  DubinsWord word = DubinsWord::LSL;
+  Tpq w;
+};
+
+BestWord shortest_word(const Local& g) {
+  const Local m = g.mirrored();
+  const Local* frame[2] = {&g, &m};  // L-first words solve in g, R-first in m
+  const CentreLine same[2] = {to_goal_left(g), to_goal_left(m)};    // LSL/LRL, RSR/RLR
+  const CentreLine cross[2] = {to_goal_right(g), to_goal_right(m)};  // LSR, RSL
+  const double r[2] = {mod2pi(g.phi), mod2pi(m.phi)};
+  double angle[2] = {std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::quiet_NaN()};  // atan2 of `same`, on demand
+  std::array<Candidate, 6> cands;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double d = same[k].d;
+    cands[n++] = {lsl_bound(same[k], r[k], g.tol), k == 0 ? DubinsWord::LSL : DubinsWord::RSR};
+    if (cross[k].d >= 2.0 - g.tol) {
+      const double p = std::sqrt(std::max(0.0, (cross[k].d - 2.0) * (cross[k].d + 2.0)));
+      cands[n++] = {p + csc_arc_bound(r[k], false), k == 0 ? DubinsWord::LSR : DubinsWord::RSL};
+    }
+    if (d <= 4.0 + g.tol)
+      cands[n++] = {std::max(0.0, 0.5 * d - kBoundSlack), k == 0 ? DubinsWord::LRL : DubinsWord::RLR};
   }
-  return out;
+  // Insertion sort: at most six entries (std::sort here trips GCC 12's -Warray-bounds).
+  for (std::size_t i = 1; i < n; ++i)
+    for (std::size_t j = i; j > 0 && cands[j].bound < cands[j - 1].bound; --j)
+      std::swap(cands[j], cands[j - 1]);
+  BestWord best;
+  for (std::size_t i = 0; i < n; ++i) {
+    const DubinsWord word = cands[i].word;
+    if (best.w.ok && cands[i].bound > best.w.sum()) break;
+    const std::size_t k = word == DubinsWord::LSL || word == DubinsWord::LSR || word == DubinsWord::LRL ? 0 : 1;
+    Tpq w;
+    if (word == DubinsWord::LSR || word == DubinsWord::RSL) {
+      w = lsr(*frame[k], cross[k]);
+    } else {
+      if (std::isnan(angle[k])) angle[k] = std::atan2(same[k].vy, same[k].vx);
+      w = word == DubinsWord::LSL || word == DubinsWord::RSR ? lsl(*frame[k], same[k], angle[k])
+                                                             : lrl(*frame[k], same[k], angle[k]);
+    }
+    if (!w.ok) continue;
+    if (!best.w.ok || w.sum() < best.w.sum() || (w.sum() == best.w.sum() && word < best.word))
+      best = {word, w};
+  }
+  return best;
 }
 
 void check_inputs(Pose from, Pose to, double rho) {
@@ -247,18 +361,12 @@ std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord
 }
 
 DubinsPath shortest_dubins(Pose from, Pose to, double rho) {
-  const std::array<Tpq, 6> all = solve_all(to_local(from, to, rho));
-  std::size_t best = 0;  // LSL always exists
-  for (std::size_t i = 1; i < all.size(); ++i)
-    if (all[i].ok && all[i].sum() < all[best].sum()) best = i;
-  return build(from, rho, static_cast<DubinsWord>(best), all[best]);
+  const BestWord best = shortest_word(to_local(from, to, rho));  // LSL always exists
+  return build(from, rho, best.word, best.w);
 }
 
 double shortest_dubins_length(Pose from, Pose to, double rho) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Tpq& w : solve_all(to_local(from, to, rho)))
-    if (w.ok) best = std::min(best, w.sum());
-  return rho * best;
+  return rho * shortest_word(to_local(from, to, rho)).w.sum();
 }
 
 Pose pose_at(const DubinsPath& path, double s) {

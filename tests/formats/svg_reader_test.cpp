@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -641,6 +642,36 @@ TEST_F(SvgText, BadRootSize) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }
+}
+
+// libxml2 refuses an attribute over 10 MB unless XML_PARSE_HUGE is set; kerf reads one (a
+// 10^6-vertex outline is ~20 MB in one d attribute) under its own limits instead.
+TEST_F(SvgText, PathAttributeOverTenMegabytes) {
+  // Long numbers put the attribute past libxml2's default with few vertices: a fast test.
+  constexpr int kVertices = 250'000;
+  std::string d;
+  d.reserve(static_cast<size_t>(kVertices) * 48);
+  for (int i = 0; i < kVertices; ++i) {
+    const double t = 2 * kPi * i / kVertices;
+    char buf[64];
+    const int len = std::snprintf(buf, sizeof buf, "%c%.15f %.15f ", i == 0 ? 'M' : 'L',
+                                  40000 * std::cos(t), 40000 * std::sin(t));
+    d.append(buf, static_cast<size_t>(len));
+  }
+  ASSERT_GT(d.size(), size_t{10'000'000});
+  const Drawing dr = read_body("<path d=\"" + d + "Z\"/>",
+                               R"(width="100000mm" height="100000mm" viewBox="0 0 100000 100000")");
+  ASSERT_EQ(dr.outline.loops.size(), 1u);
+  EXPECT_EQ(dr.outline.loops[0].points.size(), static_cast<size_t>(kVertices));
+  expect_rel(area(dr.outline.loops[0]), kPi * 40000.0 * 40000.0, test::kAreaRelative, "circle area");
+}
+
+TEST_F(SvgText, NestingDeeperThanTheLimitIsRefused) {
+  std::string body;
+  for (int i = 0; i < 300; ++i) body += "<g>";
+  body += R"(<rect width="5" height="5"/>)";
+  for (int i = 0; i < 300; ++i) body += "</g>";
+  EXPECT_NE(error_of(body).find("nested deeper than 256"), std::string::npos) << error_of(body);
 }
 
 }  // namespace

@@ -186,6 +186,34 @@ TEST(Dubins, ShortestIsTheMinimumOverAllWords) {
   }
 }
 
+// shortest_dubins skips words by a lower bound; at the tolerances (tangent circles, headings
+// a snap away from a whole turn) the bound is tightest. The length must be that of solving
+// all six words.
+TEST(Dubins, ShortestEqualsBruteForceAtTheTolerances) {
+  const double rho = 127.0;
+  const Pose o{{0, 0}, 0};
+  std::vector<Pose> goals;
+  for (const double eps : {0.0, 1e-11, -1e-11, 1e-10, -1e-10, 2e-10, -2e-10, 1e-8, -1e-8})
+    for (const double phi : {0.0, 2 * kPi, kPi, 0.5 * kPi, 1.5 * kPi})
+      for (const Point at : {Point{0, 0}, Point{0, 4 * rho}, Point{0, -4 * rho}, Point{4 * rho, 0},
+                             Point{0, 2 * rho}, Point{1000, 0}, Point{2 * rho, 2 * rho}})
+        goals.push_back({{at.x + eps * rho, at.y - eps * rho}, phi + eps});
+  for (const Pose& goal : goals) {
+    const DubinsPath best = shortest_dubins(o, goal, rho);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const DubinsWord w : kAllDubinsWords)
+      brute = std::min(brute, length_or_inf(dubins_path(o, goal, rho, w)));
+    SCOPED_TRACE(std::to_string(goal.p.x) + " " + std::to_string(goal.p.y) + " " +
+                 std::to_string(goal.theta));
+    // Near ties, rho * (t + p + q) and rho t + rho p + rho q may pick words an ulp apart.
+    const double ulps = 1e-14 * std::max(rho, brute);
+    ASSERT_NEAR(best.length, brute, ulps);
+    ASSERT_EQ(length_or_inf(dubins_path(o, goal, rho, best.word)), best.length);
+    ASSERT_NEAR(shortest_dubins_length(o, goal, rho), brute, ulps);
+    expect_valid(best, goal, "at the tolerances");
+  }
+}
+
 TEST(Dubins, RigidMotionAndScaleInvariance) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
