@@ -1,6 +1,7 @@
 #include "executor/executor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -34,6 +35,33 @@ constexpr double kStopLinger = 0.5;  // s
 constexpr double kWatcherGone = 1.0;  // s
 // A period that overran is counted as at most this many periods of plan time.
 constexpr double kMaxPeriods = 2.0;
+// How far ahead each wheel's planned travel is added up, to decide whether a reversal is
+// worth its pause (wheel_commands.hpp, kMinReversalTravel): the inner wheel of an Rmin arc
+// is planned 0.4 mm/s, so a 10 s look-ahead sees an Rmin link's 4 mm.
+constexpr double kTravelLookAhead = 10.0;  // s
+
+// Each wheel's planned travel (mm, signed) from plan time t until the plan stops it or turns
+// it back, up to kTravelLookAhead s. A stop at t itself is skipped (for a stop's next move).
+WheelSpeeds travel_ahead(const Reference& reference, double t, double step) {
+  const int n = std::max(1, static_cast<int>(std::lround(kTravelLookAhead / step)));
+  std::array<double, 2> travel{0.0, 0.0};
+  std::array<bool, 2> open{true, true};
+  bool moved = false;
+  for (const ReferenceStep& r : reference.horizon(std::min(t, reference.end_time()), step, n)) {
+    if (r.motion == Motion::Stopped) {
+      if (moved) break;
+      continue;
+    }
+    moved = true;
+    const std::array<double, 2> ff{r.ff.left, r.ff.right};
+    for (int w = 0; w < 2; ++w) {
+      if (!open[w]) continue;
+      if (travel[w] != 0.0 && ff[w] * travel[w] < 0.0) open[w] = false;  // turned back
+      else travel[w] += ff[w] * step;
+    }
+  }
+  return {travel[0], travel[1]};
+}
 
 struct Fault {
   RunStatus status;
@@ -270,8 +298,7 @@ void Loop::period(double now, double dt) {
   WheelCommand cmd;
   const StopInterval* planned_stop = p_.reference.stop_at(prog);
   if (planned_stop && prog < p_.reference.end_time()) {
-    const ReferenceSample after = p_.reference.at(std::min(planned_stop->t1 + s_.control.step, p_.reference.end_time()));
-    cmd = layer_.hold(planned_stop->t1 - prog, feed_forward(after.v, after.kappa, wb));
+    cmd = layer_.hold(planned_stop->t1 - prog, travel_ahead(p_.reference, planned_stop->t1, s_.control.step));
     holding_ = true;
     row.status = RunStatus::Hold;
   } else {
@@ -283,7 +310,8 @@ void Loop::period(double now, double dt) {
     const WheelSpeeds ff = horizon.front().ff;
     const bool solved = result.status == MpcStatus::Solved && !result.u.empty();
     if (!solved) row.status = RunStatus::SolveFailed;
-    cmd = layer_.command(solved ? result.u.front() : ff, ff);
+    const WheelSpeeds ahead = travel_ahead(p_.reference, prog + s_.control.command_latency, s_.control.step);
+    cmd = layer_.command(solved ? result.u.front() : ff, ff, ahead);
     row.ul_ff = ff.left, row.ur_ff = ff.right;
     row.solve_ms = result.solve_ms;
   }

@@ -21,10 +21,22 @@ constexpr double kPriorOffsetSigma = 2.0;  // mm/s
 constexpr double kForgetting = 0.995;
 // A measurement this far from the prediction is a fault or a pause, not calibration data.
 constexpr double kOutlier = 8.0;  // mm/s
+// An early command's speed stays this far above the pause law's slow_below: the wheel's true
+// speed differs from the calibration's by up to a couple of mm/s, and just below slow_below
+// the pause is twice as long. Seen on the cardioid without it: a 1 s pause planned at
+// 17.5 mm/s took the motor 2 s, it never reversed, and the next stop's early command turned
+// the wheel at once (16 mm, a cross-track abort). Pinned by
+// RunWheelCommands.ShortStopUsesTheLinearBranchOfThePause.
+constexpr double kBranchMargin = 2.0;  // mm/s
 // Gains outside this range are not a motor any more: keep the estimate inside it.
 constexpr double kMinGain = 0.3, kMaxGain = 3.0;
 
 int sign(double v) { return (v > 0) - (v < 0); }
+
+// The slowest command that turns the wheel `direction` (+1 or -1): the dead band's edge.
+int smallest_command(const WheelCalibration& cal, int direction) {
+  return direction * std::max(1, static_cast<int>(std::ceil(cal.dead_band)));
+}
 
 }  // namespace
 
@@ -64,21 +76,54 @@ WheelCommandLayer::WheelCommandLayer(const ControlSettings& settings, const form
       estimators_{WheelEstimator({settings.calibration.left_gain, settings.calibration.left_offset,
                                   settings.calibration.dead_band}),
                   WheelEstimator({settings.calibration.right_gain, settings.calibration.right_offset,
-                                  settings.calibration.dead_band})} {}
+                                  settings.calibration.dead_band})},
+      reversal_{WheelReversal(dwell), WheelReversal(dwell)} {}
 
 WheelCalibration WheelCommandLayer::calibration(int wheel) const { return estimators_[wheel].calibration(); }
 
-int WheelCommandLayer::round_wheel(int wheel, double wanted, double ff) {
-  const WheelCalibration cal = calibration(wheel);
+// Cases, for a wheel planned to turn the way `allowed` = sign(ff):
+//   - the plan stops it, or the wanted speed is the other way: zero (no unplanned reversal);
+//   - it must reverse first, for a planned speed too slow to be worth it: zero;
+//   - it must reverse first: start the reversal, at the speed whose pause is shortest;
+//   - its reversal pause is being served: keep it running;
+//   - it turns the planned way: the rounded wanted speed.
+int WheelCommandLayer::round_wheel(int wheel, double wanted, double ff, double ahead) {
   const int allowed = sign(ff);
   const double target = wanted + residue_[wheel];
-  if (allowed == 0 || sign(target) != allowed) {
+  const WheelReversal& r = reversal_[wheel];
+  if (allowed == 0 || sign(target) != allowed || !worth_reversing(wheel, allowed * std::abs(ahead))) {
     residue_[wheel] = 0.0;  // what cannot be delivered without a reversal is not owed
     return 0;
   }
+  if (r.committed() != 0 && r.committed() != allowed) return serve_reversal(wheel, allowed, target);
+  return round_to_command(wheel, allowed, target);
+}
+
+// A wheel that does not turn the planned way yet: nothing it is sent moves it until the pause
+// is served, so no speed is owed. The pause's length is set by the speed of its first
+// command: the fastest early command (prearm_max_speed) gives the shortest pause the profile
+// allows it. Later commands only keep the clock running: the wanted speed (at least the
+// slowest moving one), which is what the wheel turns at when the pause ends.
+int WheelCommandLayer::serve_reversal(int wheel, int allowed, double target) {
+  const WheelCalibration cal = calibration(wheel);
+  const int smallest = smallest_command(cal, allowed);
+  if (reversal_[wheel].pending() == allowed) {
+    const int cmd = round_to_command(wheel, allowed, target);
+    residue_[wheel] = 0.0;
+    return cmd != 0 ? cmd : smallest;
+  }
+  residue_[wheel] = 0.0;
+  const double speed = std::max(std::abs(target), settings_.prearm_max_speed);
+  const int cmd = std::clamp(static_cast<int>(std::lround((allowed * speed - cal.offset) / cal.gain)),
+                             -oi::kWheelLimit, oi::kWheelLimit);
+  return sign(cmd) == allowed && cal.actual(cmd) != 0.0 ? cmd : smallest;
+}
+
+int WheelCommandLayer::round_to_command(int wheel, int allowed, double target) {
+  const WheelCalibration cal = calibration(wheel);
   // Candidates: stand still, the smallest moving command, the two integers around the
   // inverse of the calibration (all in the allowed direction).
-  const int smallest = allowed * std::max(1, static_cast<int>(std::ceil(cal.dead_band)));
+  const int smallest = smallest_command(cal, allowed);
   const double exact = (target - cal.offset) / cal.gain;
   const int lo = static_cast<int>(std::floor(exact)), hi = lo + 1;
   int best = 0;
@@ -89,37 +134,72 @@ int WheelCommandLayer::round_wheel(int wheel, double wanted, double ff) {
     if (err < best_err) best = c, best_err = err;
   }
   residue_[wheel] = std::clamp(target - cal.actual(best), -kMaxResidue, kMaxResidue);
-  if (best != 0) direction_[wheel] = allowed;
   return best;
 }
 
-WheelCommand WheelCommandLayer::command(WheelSpeeds wanted, WheelSpeeds ff) {
+// A reversal not under way yet is made only for at least kMinReversalTravel of planned
+// travel in the new direction (the inner wheel of a short move on an Rmin arc is planned a
+// fraction of a mm; that of a long Rmin link several mm).
+bool WheelCommandLayer::worth_reversing(int wheel, double planned_travel) const {
+  const WheelReversal& r = reversal_[wheel];
+  const int want = sign(planned_travel);
+  if (want == 0 || r.committed() == 0 || r.committed() == want || r.pending() == want) return true;
+  return std::abs(planned_travel) >= kMinReversalTravel;
+}
+
+void WheelCommandLayer::sent(int wheel, int command) {
+  reversal_[wheel].sent(calibration(wheel).actual(command), settings_.step);
+}
+
+WheelCommand WheelCommandLayer::command(WheelSpeeds wanted, WheelSpeeds ff, WheelSpeeds ahead) {
   prearmed_ = {0, 0};
   WheelCommand c;
-  c.left = round_wheel(0, wanted.left, ff.left);
-  c.right = round_wheel(1, wanted.right, ff.right);
-  c.expected = {calibration(0).actual(c.left), calibration(1).actual(c.right)};
+  c.left = round_wheel(0, wanted.left, ff.left, ahead.left);
+  c.right = round_wheel(1, wanted.right, ff.right, ahead.right);
+  // A wheel serving its reversal pause does not move, whatever it is sent.
+  const auto expected = [&](int wheel, int cmd) {
+    return reversal_[wheel].committed() == sign(cmd) || reversal_[wheel].committed() == 0 ? calibration(wheel).actual(cmd) : 0.0;
+  };
+  c.expected = {expected(0, c.left), expected(1, c.right)};
+  sent(0, c.left);
+  sent(1, c.right);
   return c;
 }
 
+// The early command of a wheel during a stop. Cases, by what the motor is doing:
+//   - no reversal needed (it already turns the new way, or has never moved): zero;
+//   - a reversal toward the new direction half served (from earlier in this stop, or cut
+//     short in the last move): hold the command that serves it, or start the slowest one
+//     when the time left is the pause left;
+//   - a fresh reversal: prearm_fresh picks the speed whose pause ends with the stop.
 int WheelCommandLayer::prearm_wheel(int wheel, double time_left, double next) {
   const int want = sign(next);
-  if (!settings_.prearm_reversals || want == 0) return 0;
+  const WheelReversal& r = reversal_[wheel];
+  if (!settings_.prearm_reversals || want == 0 || r.committed() == 0 || r.committed() == want) {
+    prearmed_[wheel] = 0;
+    return 0;
+  }
+  if (r.pending() != want) return worth_reversing(wheel, next) ? prearm_fresh(wheel, time_left, want) : 0;
   if (prearmed_[wheel] != 0) return prearmed_[wheel];  // keep the pause's clock running
-  if (direction_[wheel] == 0 || want == direction_[wheel]) return 0;
+  if (time_left - settings_.command_latency > r.pause_left()) return 0;
+  prearmed_[wheel] = smallest_command(calibration(wheel), want);
+  return prearmed_[wheel];
+}
+
+int WheelCommandLayer::prearm_fresh(int wheel, double time_left, int want) {
   // The pause the motor will take, as a function of the speed that starts it, should end
   // as the stop does: pick that speed, or wait until one exists.
   const double pause = time_left - settings_.command_latency;
   double speed = 0.0;
   const WheelCalibration cal = calibration(wheel);
-  const double slowest = cal.actual(want * std::max(1, static_cast<int>(std::ceil(cal.dead_band))));
+  const double slowest = std::abs(cal.actual(smallest_command(cal, want)));
   if (pause > dwell_.slow) return 0;  // too early for any pause the law gives
-  if (pause > dwell_.slow - settings_.step && std::abs(slowest) < dwell_.slow_below) {
-    speed = std::abs(slowest);  // the slow branch, started within a period of on time
-  } else if (pause <= dwell_.at(dwell_.slow_below)) {
+  if (pause > dwell_.slow - settings_.step && slowest < dwell_.slow_below) {
+    speed = slowest;  // the slow branch, started within a period of on time
+  } else if (pause <= dwell_.at(dwell_.slow_below + kBranchMargin)) {
     // The linear branch: the speed whose pause is the time left (or the fastest allowed).
     speed = dwell_.slope < 0 ? (dwell_.intercept - std::max(0.0, pause)) / -dwell_.slope : settings_.prearm_max_speed;
-    speed = std::clamp(speed, dwell_.slow_below, settings_.prearm_max_speed);
+    speed = std::clamp(speed, dwell_.slow_below + kBranchMargin, std::max(settings_.prearm_max_speed, dwell_.slow_below + kBranchMargin));
   } else {
     return 0;  // between the branches: wait for the linear one
   }
@@ -127,7 +207,6 @@ int WheelCommandLayer::prearm_wheel(int wheel, double time_left, double next) {
   const int cmd = static_cast<int>(std::lround((want * speed - cal.offset) / cal.gain));
   if (cal.actual(cmd) == 0.0 || sign(cmd) != want) return 0;
   prearmed_[wheel] = cmd;
-  direction_[wheel] = want;
   return cmd;
 }
 
@@ -138,6 +217,8 @@ WheelCommand WheelCommandLayer::hold(double time_left, WheelSpeeds next) {
   c.right = prearm_wheel(1, time_left, next.right);
   // A pre-armed wheel waits out its pause: it is not expected to move.
   c.expected = {};
+  sent(0, c.left);
+  sent(1, c.right);
   return c;
 }
 

@@ -74,14 +74,80 @@ TEST(RunWheelCommands, PrearmsAReversalSoItsPauseEndsWithTheStop) {
   EXPECT_LT(c.right, 0);
   const WheelCalibration cal = layer.calibration(0);
   EXPECT_LT(std::abs(cal.actual(c.left)), dwell.slow_below);
+  // The motor still turns forward until the pause is served.
+  EXPECT_EQ(layer.direction(0), 1);
+  EXPECT_EQ(layer.reversing(0), -1);
+  // It keeps the same command while the pause runs (its clock runs only while commanded),
+  // then the wheel has reversed and waits at zero for the stop's end.
+  const double step = s.step;
+  int held = 1;
+  for (double left = 1.99 - step; left > 0.0; left -= step) {
+    const WheelCommand again = layer.hold(left, {-26.6, -26.6});
+    if (again.left == 0) break;
+    EXPECT_EQ(again.left, c.left);
+    ++held;
+  }
+  EXPECT_NEAR(held * step, dwell.slow, step + 1e-9);
   EXPECT_EQ(layer.direction(0), -1);
-  // It keeps the same command to the end of the stop (the pause's clock must run).
-  const WheelCommand again = layer.hold(1.0, {-26.6, -26.6});
-  EXPECT_EQ(again.left, c.left);
+  EXPECT_EQ(layer.reversing(0), 0);
   // No reversal, no early command: a wheel that goes on the way it went.
   WheelCommandLayer fwd(s, dwell);
   fwd.command({20, 20}, {20, 20});
   EXPECT_EQ(fwd.hold(0.5, {26.6, 26.6}).left, 0);
+}
+
+// The robot's reversal pause, as the layer keeps track of it: served only while the wheel is
+// commanded the new way, dropped by a command the old way, none before the first motion.
+TEST(RunWheelReversal, ThePauseRunsOnlyWhileCommandedTheNewWay) {
+  const kerf::formats::DwellLaw dwell;
+  constexpr double kStep = 0.05;
+  WheelReversal r(dwell);
+  r.sent(10.0, kStep);
+  EXPECT_EQ(r.committed(), 1);  // a first motion takes no pause
+  r.sent(-10.0, kStep);          // 10 mm/s: the slow branch, 2 s
+  EXPECT_EQ(r.committed(), 1);
+  EXPECT_EQ(r.pending(), -1);
+  EXPECT_NEAR(r.pause_left(), dwell.slow - kStep, 1e-12);
+  for (int i = 0; i < 10; ++i) r.sent(0.0, kStep);  // zero: the clock stops
+  EXPECT_NEAR(r.pause_left(), dwell.slow - kStep, 1e-12);
+  r.sent(8.0, kStep);  // the old way: the wheel never reversed
+  EXPECT_EQ(r.committed(), 1);
+  EXPECT_EQ(r.pending(), 0);
+  const int periods = static_cast<int>(std::ceil(dwell.slow / kStep - 1e-9));
+  for (int i = 0; i < periods; ++i) r.sent(-10.0, kStep);
+  EXPECT_EQ(r.committed(), -1);
+  EXPECT_EQ(r.pending(), 0);
+}
+
+// The cardioid's cusp: the inner wheel of an Rmin arc is planned a fraction of a mm/s
+// backwards for a short move forward (0.14 mm in all), then forwards while the robot backs
+// out. Reversing it for that would leave a pause half served and, later, an "early" command
+// that turns the wheel at once during a stop. It is held still instead, and nothing is sent
+// during the stop. A long Rmin link's inner wheel (4 mm backwards) is reversed.
+static_assert(kMinReversalTravel < 4.0, "the link below must be worth its reversal");
+TEST(RunWheelCommands, ASlowInnerWheelIsNotReversedAndTurnsNothingDuringTheStop) {
+  WheelCommandLayer layer(paper_settings(), kerf::formats::DwellLaw{});
+  for (int i = 0; i < 10; ++i) layer.command({20, 20}, {20, 20});
+  constexpr double kStep = 0.05;
+  constexpr int kForward = 12;  // 0.6 s
+  for (int i = 0; i < kForward; ++i) {
+    const double left_ahead = -0.24 * kStep * (kForward - i);
+    ASSERT_LT(std::abs(left_ahead), kMinReversalTravel);
+    const WheelCommand c = layer.command({-0.24, 31.3}, {-0.24, 31.3}, {left_ahead, 31.3 * kStep * (kForward - i)});
+    EXPECT_EQ(c.left, 0) << i;
+  }
+  EXPECT_EQ(layer.direction(0), 1);
+  EXPECT_EQ(layer.reversing(0), 0);
+  // The stop before backing out: the left wheel will turn +3.4 mm, its way already.
+  for (double left = 2.0; left > 0.0; left -= kStep) {
+    const WheelCommand c = layer.hold(left, {3.4, -430.0});
+    EXPECT_EQ(c.left, 0) << left;
+  }
+  // The same slow speed for a long way is worth the reversal.
+  const WheelCommand link = layer.command({-0.4, 53.0}, {-0.4, 53.0}, {-4.0, 530.0});
+  EXPECT_LT(link.left, 0);
+  EXPECT_EQ(layer.reversing(0), -1);
+  EXPECT_EQ(link.expected.left, 0.0);  // it does not move while the pause is served
 }
 
 TEST(RunWheelCommands, ShortStopUsesTheLinearBranchOfThePause) {
