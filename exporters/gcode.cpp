@@ -492,7 +492,7 @@ class Writer {
         }
       std::string kind = "link";
       for (const planner::Link& l : plan_.links)
-        if (l.from_section == from && l.to_section == to) kind = l.kind + " link";
+        if (l.from_section == from && l.to_section == to) kind = std::string(planner::to_string(l.kind)) + " link";
       out_ << "(LINK: " << comment_text(kind) << ", from section " << from << " to section " << to
            << (rev ? ", reverse: back along the kerf, heading kept" : "") << ")\n";
       return;

@@ -52,7 +52,7 @@ std::string plan_json(const planner::Plan& plan, const PlanSource& src) {
   j["sections"] = sections;
   json links = json::array();
   for (const auto& l : plan.links)
-    links.push_back({{"id", l.id}, {"kind", l.kind}, {"from_section", l.from_section},
+    links.push_back({{"id", l.id}, {"kind", planner::to_string(l.kind)}, {"from_section", l.from_section},
                      {"to_section", l.to_section}, {"length", l.length}});
   j["links"] = links;
   json unreachable = json::array();

@@ -86,7 +86,7 @@ ReportInput report_input(const planner::Plan& plan, const formats::Trajectory& t
   for (const auto& sec : plan.sections)
     in.sections.push_back({sec.id, sec.loop, planner::to_char(sec.type), sec.s0, sec.s1, sec.length, sec.order,
                            sec.direction, 0.0});
-  for (const auto& l : plan.links) in.links.push_back({l.id, l.kind, l.from_section, l.to_section, l.length});
+  for (const auto& l : plan.links) in.links.push_back({l.id, planner::to_string(l.kind), l.from_section, l.to_section, l.length});
   for (const auto& u : plan.unreachable)
     in.unreachable.push_back({u.loop, u.s0, u.s1, u.length, u.points, u.pilot_hole, u.relief_cut, u.reason});
   for (const auto& p : plan.pilot_holes) in.pilot_holes.push_back({p.loop, p.at, p.used});

@@ -9,6 +9,12 @@ kerf_library(kerf_planner
     connect.cpp
     path_builder.cpp
     coverage.cpp
+    loop_cutter.cpp
+    c_section.cpp
+    i_section.cpp
+    s_section.cpp
+    chains.cpp
+    order.cpp
     loop_planner.cpp
     pass.cpp
     pilot_cover.cpp

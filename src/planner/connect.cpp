@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "planner/tuning.hpp"
+
 namespace kerf::planner {
 namespace {
 
@@ -11,20 +13,10 @@ using geometry::Point;
 using geometry::Pose;
 constexpr double kPi = std::numbers::pi;
 
-
-// All words that connect the poses, shortest first.
-std::vector<DubinsPath> words_by_length(const Pose& a, const Pose& b, double rho) {
-  std::vector<DubinsPath> out;
-  for (DubinsWord w : kAllDubinsWords)
-    if (auto p = dubins_path(a, b, rho, w)) out.push_back(*p);
-  std::sort(out.begin(), out.end(), [](const DubinsPath& x, const DubinsPath& y) { return x.length < y.length; });
-  return out;
-}
-
 // Shortest word that stays in waste, if any (at most `limit` long).
 std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const ConnectContext& ctx,
                                         double limit = INFINITY) {
-  for (const DubinsPath& p : words_by_length(a, b, ctx.rmin)) {
+  for (const DubinsPath& p : dubins_words_by_length(a, b, ctx.rmin)) {
     if (p.length >= limit) break;
     if (ctx.waste->path_in_waste(p)) return p;
   }
@@ -32,7 +24,7 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
 }
 
 Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const ConnectContext& ctx,
-                    double limit, const char* kind) {
+                    double limit, LinkKind kind) {
   Connection c;
   if (shortest_dubins_length(from, via, ctx.rmin) + shortest_dubins_length(via, to, ctx.rmin) >= limit) return c;
   auto first = best_in_waste(from, via, ctx, limit);
@@ -48,18 +40,26 @@ Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const Con
 
 }  // namespace
 
+std::vector<DubinsPath> dubins_words_by_length(const Pose& from, const Pose& to, double rho) {
+  std::vector<DubinsPath> out;
+  for (DubinsWord w : kAllDubinsWords)
+    if (auto p = dubins_path(from, to, rho, w)) out.push_back(*p);
+  std::sort(out.begin(), out.end(), [](const DubinsPath& x, const DubinsPath& y) { return x.length < y.length; });
+  return out;
+}
+
 Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, ConnectLevel level) {
   Connection c;
   const double scale = std::max(1.0, ctx.rmin);
   if (geometry::distance(from.p, to.p) <= 1e-9 * scale &&
       std::abs(geometry::wrap_angle(from.theta - to.theta)) <= 1e-9) {
     c.ok = true;
-    c.kind = "direct";
+    c.kind = LinkKind::Direct;
     return c;
   }
   if (auto p = best_in_waste(from, to, ctx)) {
     c.ok = true;
-    c.kind = "dubins";
+    c.kind = LinkKind::Dubins;
     c.legs = {*p};
     c.length = p->length;
     return c;
@@ -72,8 +72,8 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
   for (const Pose& base : {from, to}) {
     for (double side : {-1.0, 1.0}) {
       const Point n{side * std::sin(base.theta), -side * std::cos(base.theta)};
-      const Pose mirror{base.p + (4.0 * ctx.rmin) * n, base.theta + kPi};
-      Connection cand = two_legs(from, mirror, to, ctx, limit, "double_dubins");
+      const Pose mirror{base.p + (tuning::kMirrorRmin * ctx.rmin) * n, base.theta + kPi};
+      Connection cand = two_legs(from, mirror, to, ctx, limit, LinkKind::DoubleDubins);
       if (cand.ok && cand.length < limit) {
         best = cand;
         limit = cand.length;
@@ -81,7 +81,7 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
     }
   }
   if (best.ok) return best;
-  // Search: one via pose at a disc centre in open waste, eight headings, nearest first.
+  // Search: one via pose at a disc centre in open waste, a few headings, nearest first.
   std::vector<Point> vias = ctx.via_points;
   std::sort(vias.begin(), vias.end(), [&](Point a, Point b) {
     return geometry::distance(from.p, a) + geometry::distance(a, to.p) <
@@ -89,10 +89,10 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
   });
   size_t tried = 0;
   for (Point v : vias) {
-    if (++tried > 16) break;
-    for (int k = 0; k < 8; ++k) {
-      const Pose via{v, k * kPi / 4};
-      Connection cand = two_legs(from, via, to, ctx, limit, "search");
+    if (++tried > tuning::kMaxVias) break;
+    for (int k = 0; k < tuning::kViaHeadings; ++k) {
+      const Pose via{v, 2.0 * kPi * k / tuning::kViaHeadings};
+      Connection cand = two_legs(from, via, to, ctx, limit, LinkKind::Search);
       if (cand.ok && cand.length < limit) {
         best = cand;
         limit = cand.length;

@@ -4,17 +4,17 @@
 // Every candidate is checked against the target with WasteMap. Not here: ordering.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "planner/dubins.hpp"
+#include "planner/plan.hpp"
 #include "planner/waste_map.hpp"
 
 namespace kerf::planner {
 
 struct Connection {
   bool ok = false;
-  std::string kind;                // direct, dubins, double_dubins, search
+  LinkKind kind = LinkKind::Direct;
   std::vector<DubinsPath> legs;    // empty for direct
   double length = 0.0;
 };
@@ -33,6 +33,9 @@ enum class ConnectLevel {
 
 Connection connect(const geometry::Pose& from, const geometry::Pose& to, const ConnectContext& ctx,
                    ConnectLevel level = ConnectLevel::Full);
+
+// Every Dubins word that joins the poses, shortest first.
+std::vector<DubinsPath> dubins_words_by_length(const geometry::Pose& from, const geometry::Pose& to, double rho);
 
 // Lower bound used to order candidates cheaply: the straight-line distance.
 inline double connect_lower_bound(const geometry::Pose& a, const geometry::Pose& b) {

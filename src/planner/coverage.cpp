@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "geometry/cgal/segment_tree.hpp"
+#include "planner/tuning.hpp"
 
 namespace kerf::planner {
 namespace {
 
-double covered_within(const PlannerConfig& cfg) { return 0.9 * cfg.coverage_tol; }
+double covered_within(const PlannerConfig& cfg) { return tuning::kCoverageMeasured * cfg.coverage_tol; }
 
 CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
   const double step = std::min(0.5 * cfg.coverage_tol, 0.25);

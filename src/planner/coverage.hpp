@@ -18,7 +18,7 @@ struct CoverageMask {
   double s_of(size_t k) const { return step * static_cast<double>(k); }
 };
 
-// Coverage of `curve` by `path`, within 0.9 * coverage_tol: slightly stricter than the
+// Coverage of `curve` by `path`, within tuning::kCoverageMeasured * coverage_tol: slightly stricter than the
 // promise, so an independent checker agrees.
 CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg);
 

@@ -1,33 +1,24 @@
-// Solves the sections of one loop (paper IV.D) and orders them (IV.E): O followed, C as
-// tangent touches joined by loops in waste, I entered from the closure and reversed out,
-// S reached by branches from neighbouring trajectories. Appends the loop's cut to a PathBuilder.
-// Not here: classification (sections.hpp), links (connect.hpp), the order of loops and parts.
+// Plans one loop (paper IV.D and IV.E): splits it into chains between S runs, asks the
+// S solver for branches, orders the chains and dispatches each stretch to its solver:
+// O and I samples are followed, C runs go to c_section, dead ends to i_section (which cuts
+// the S branches hung on them). A loop without S sections is one pass round from an O
+// sample. Appends the loop's cut to a PathBuilder.
+// Not here: the solvers themselves, classification (sections.hpp), links (connect.hpp), the
+// order of loops and parts (section_planner.cpp).
+//
+// Use: construct once per plan with the config, waste map and link context; call plan()
+// for each loop with its LoopInput, the path so far and a `reach` callback that brings the
+// blade to the loop's first pose.
 #pragma once
 
 #include <functional>
 #include <vector>
 
-#include "planner/connect.hpp"
-#include "planner/curve.hpp"
-#include "planner/path_builder.hpp"
-#include "planner/sections.hpp"
+#include "planner/loop_cutter.hpp"
 
 namespace kerf::planner {
 
-struct LoopInput {
-  int loop_id = 0;
-  const Curve* curve = nullptr;
-  const LoopSections* sections = nullptr;
-  std::vector<int> sample_section;  // global section id of each sample
-};
-
 enum class LoopOutcome { Planned, NoEntry };
-
-struct LoopBookkeeping {
-  std::vector<Section>* sections = nullptr;
-  std::vector<Link>* links = nullptr;
-  int* next_order = nullptr;
-};
 
 class LoopPlanner {
  public:

@@ -10,6 +10,7 @@
 #include "planner/coverage.hpp"
 #include "planner/dubins.hpp"
 #include "planner/pass.hpp"
+#include "planner/tuning.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -18,10 +19,8 @@ using geometry::Point;
 using geometry::Pose;
 constexpr double kPi = std::numbers::pi;
 
-// At most this many holes: a drawing that needs more wants a smaller Rmin, not a sieve.
-constexpr size_t kMaxHoles = 64;
-// A hole must cut at least this much new curve (mm), or all that is left of its stretch.
-constexpr double kMinGainMm = 1.0;
+using tuning::kMaxHoles;
+using tuning::kMinGainMm;
 
 // How the blade gets from a pilot hole to the curve: from the hole's centre along a Dubins
 // path, or, when the hole touches the curve, straight from the rim where it touches.
@@ -53,7 +52,7 @@ class PilotCover {
     const std::vector<PathRun> runs = path_.runs();
     std::vector<CoverageMask> masks;
     for (const PilotLoop& l : loops_) masks.push_back(coverage_mask(runs, *l.curve, cfg_));
-    const double drill_cost = 2.0 * cfg_.rmin;  // drilling and putting the blade in, as mm of travel
+    const double drill_cost = tuning::kDrillCostRmin * cfg_.rmin;
     while (holes.size() < kMaxHoles) {
       std::optional<Excursion> best;
       double best_score = 0.0;
@@ -64,7 +63,7 @@ class PilotCover {
             std::optional<Excursion> e = excursion(li, k, dir, mask);
             if (!e) continue;
             const double gain_mm = static_cast<double>(e->gain) * mask.step;
-            if (gain_mm < std::min(kMinGainMm, 0.9 * left)) continue;
+            if (gain_mm < std::min(kMinGainMm, tuning::kMinGainOfStretch * left)) continue;
             const double score = gain_mm / (e->length + drill_cost);
             if (score > best_score) {
               best_score = score;
@@ -85,10 +84,7 @@ class PilotCover {
   const Sample& smp(size_t li, size_t k) const { return loops_[li].sections->samples[k]; }
   size_t count(size_t li) const { return loops_[li].sections->samples.size(); }
 
-  Pose pose_of(size_t li, size_t k, int dir) const {
-    const Sample& s = smp(li, k);
-    return {s.p, dir > 0 ? s.theta_out : s.theta_in + kPi};
-  }
+  Pose pose_of(size_t li, size_t k, int dir) const { return leaving_pose(smp(li, k), dir); }
 
   // Samples at or next to an uncovered stretch, with the length of that stretch (mm).
   std::vector<std::pair<size_t, double>> candidate_samples(size_t li, const CoverageMask& mask) const {
@@ -105,7 +101,7 @@ class PilotCover {
         const double rel = std::fmod(smp(li, k).s - (s0 - h) + 2.0 * len, len);
         if (rel <= left + 2.0 * h) ks.push_back(k);
       }
-      const size_t every = std::max<size_t>(1, ks.size() / 40);
+      const size_t every = std::max<size_t>(1, ks.size() / tuning::kPilotSamplesPerStretch);
       for (size_t i = 0; i < ks.size(); i += every)
         if (!taken[ks[i]]) {
           taken[ks[i]] = true;
@@ -136,7 +132,7 @@ class PilotCover {
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     const Sample& s = smp(li, k);
     // A corner is arrived at along one of its sides; anything else is joined along the curve.
-    const Pose goal = s.corner ? Pose{s.p, dir > 0 ? s.theta_in : s.theta_out + kPi} : pose_of(li, k, dir);
+    const Pose goal = s.corner ? arriving_pose(s, dir) : leaving_pose(s, dir);
     const Point t{std::cos(goal.theta), std::sin(goal.theta)};
     const Point n{std::sin(s.theta_out), -std::cos(s.theta_out)};  // towards waste
     const double c0 = cfg_.pilot_hole_radius;
@@ -152,14 +148,16 @@ class PilotCover {
       DubinsPath path;
     };
     std::vector<Cand> cands;
-    for (double back : {0.0, 20.0, 50.0, 100.0, 2.0 * cfg_.rmin})
-      for (double side : {2.0 * c0 + 5.0, 20.0, 50.0}) {
+    const double backs[] = {0.0, 20.0, 50.0, 100.0, 2.0 * cfg_.rmin};  // mm behind the point
+    const double sides[] = {2.0 * c0 + 5.0, 20.0, 50.0};              // mm into waste
+    for (double back : backs)
+      for (double side : sides) {
         const Point p = s.p - back * t + side * n;
         if (waste_.depth(p) > -c0) continue;  // the hole would cut into the part
         const Point to = s.p - p;
         const double direct = std::atan2(to.y, to.x);
-        for (int j = 0; j <= 16; ++j) {
-          const Pose hole{p, j == 16 ? direct : j * kPi / 8};
+        for (int j = 0; j <= tuning::kPilotHeadings; ++j) {
+          const Pose hole{p, j == tuning::kPilotHeadings ? direct : 2.0 * kPi * j / tuning::kPilotHeadings};
           const DubinsPath d = shortest_dubins(hole, goal, cfg_.rmin);
           cands.push_back({d.length, hole, d});
         }
@@ -168,7 +166,7 @@ class PilotCover {
     std::optional<Approach> found;
     size_t tries = 0;
     for (const Cand& c : cands) {
-      if (++tries > 12) break;
+      if (++tries > tuning::kMaxPilotApproaches) break;
       if (waste_.path_in_waste(c.path)) {
         found = Approach{c.hole.p, c.hole, c.path};
         break;
@@ -211,7 +209,7 @@ class PilotCover {
         const Sample& sn = smp(li, next);
         // A corner ends the way: the blade arrives along this side and cannot turn it.
         if (!sn.corner && (sn.type == SectionType::S || sn.type == SectionType::C)) break;
-        const Pose arrive = sn.corner ? Pose{sn.p, dir > 0 ? sn.theta_in : sn.theta_out + kPi} : pose_of(li, next, dir);
+        const Pose arrive = sn.corner ? arriving_pose(sn, dir) : leaving_pose(sn, dir);
         run += geometry::distance(smp(li, j).p, sn.p);
         e.follow.push_back({next, arrive});
         if (uncut_between(smp(li, j).s, sn.s)) {
@@ -223,9 +221,9 @@ class PilotCover {
       }
       e.follow.resize(keep);
       e.length += kept;
-    } else if (!at->corner && at->kappa * cfg_.rmin > 1.02) {
+    } else if (!at->corner && at->kappa * cfg_.rmin > tuning::kHysteresis) {
       // Bends towards the material tighter than Rmin: pass along the circle beyond it.
-      const DubinsSegment beyond = pass_beyond(pose_of(li, k, dir), dir, waste_, cfg_.rmin, 0.8 * cfg_.coverage_tol);
+      const DubinsSegment beyond = pass_beyond(pose_of(li, k, dir), dir, waste_, cfg_.rmin, tuning::kCoverAim * cfg_.coverage_tol);
       if (beyond.length > 0) {
         e.pass = beyond;
         e.length += beyond.length;
@@ -239,12 +237,12 @@ class PilotCover {
   std::vector<Point> points_of(const Excursion& e) const {
     std::vector<Point> pts;
     if (e.approach.path)
-      for (const Pose& p : sample(*e.approach.path, 5.0, 0.25 * cfg_.waste_tol)) pts.push_back(p.p);
+      for (const Pose& p : sample(*e.approach.path, tuning::kPathSampleStep, 0.25 * cfg_.waste_tol)) pts.push_back(p.p);
     else
       pts.push_back(e.approach.start.p);
     for (const auto& [k, pose] : e.follow) pts.push_back(pose.p);
     if (e.pass)
-      for (const Pose& p : sample(as_path(*e.pass), 5.0, 0.25 * cfg_.waste_tol)) pts.push_back(p.p);
+      for (const Pose& p : sample(as_path(*e.pass), tuning::kPathSampleStep, 0.25 * cfg_.waste_tol)) pts.push_back(p.p);
     return pts;
   }
 

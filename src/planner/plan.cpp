@@ -33,6 +33,24 @@ MoveKind move_kind(SectionType t) {
   return MoveKind::O;
 }
 
+const char* to_string(LinkKind k) {
+  switch (k) {
+    case LinkKind::Direct: return "direct";
+    case LinkKind::Dubins: return "dubins";
+    case LinkKind::DoubleDubins: return "double_dubins";
+    case LinkKind::Search: return "search";
+    case LinkKind::Travel: return "travel";
+    case LinkKind::Pilot: return "pilot";
+  }
+  return "?";
+}
+
+TypeCounts count_by_type(const std::vector<Section>& sections) {
+  TypeCounts counts;
+  for (const Section& s : sections) counts.add(s.type);
+  return counts;
+}
+
 double PathRun::length() const {
   double len = 0.0;
   for (size_t i = 1; i < points.size(); ++i) len += geometry::distance(points[i - 1].pose.p, points[i].pose.p);

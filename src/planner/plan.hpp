@@ -2,6 +2,7 @@
 // nothing in it refers back to planner internals.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,9 +50,30 @@ struct Section {
   int direction = 0;          // +1 along the loop's orientation, -1 against, 0 not followed
 };
 
+// A histogram over the four section types.
+struct TypeCounts {
+  std::array<int, 4> n{};
+  void add(SectionType t) { ++n[static_cast<size_t>(t)]; }
+  int of(SectionType t) const { return n[static_cast<size_t>(t)]; }
+  int total() const { return n[0] + n[1] + n[2] + n[3]; }
+};
+TypeCounts count_by_type(const std::vector<Section>& sections);
+
+// How a link was made (paper Algorithm 2, extended). The strings of to_string() are what
+// the plan file, the report and G-code comments say: a file format, kept stable.
+enum class LinkKind {
+  Direct,        // end and start coincide in pose: no motion
+  Dubins,        // one Dubins path in waste
+  DoubleDubins,  // two, through the mirror point of a 2*Rmin reorientation disc
+  Search,        // two, through a via pose in open waste
+  Travel,        // between parts, from the end of one outer boundary
+  Pilot,         // from a pilot hole inside a hole to the hole's start pose
+};
+const char* to_string(LinkKind k);
+
 struct Link {
   int id = 0;
-  std::string kind;  // direct, dubins, double_dubins, search, travel
+  LinkKind kind = LinkKind::Dubins;
   int from_section = -1, to_section = -1;
   double length = 0.0;
 };

@@ -10,6 +10,7 @@
 #include "planner/coverage.hpp"
 #include "planner/loop_planner.hpp"
 #include "planner/pilot_cover.hpp"
+#include "planner/tuning.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -46,7 +47,7 @@ void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const Was
       for (size_t j = 0; j <= count; j += every) u.points.push_back(c.drawn_point_at(u.s0 + ds * static_cast<double>(j)));
       u.points.push_back(c.drawn_point_at(u.s0 + u.length));
       // Why: the type of the samples in the stretch.
-      int kinds[4] = {0, 0, 0, 0};
+      TypeCounts kinds;
       double tightest_round_waste = 0.0;  // curvature bending round the waste (material on the left)
       const Sample* nearest = nullptr;
       double nearest_d = INFINITY;
@@ -54,24 +55,24 @@ void report_uncovered(Plan& plan, const std::vector<LoopState>& loops, const Was
       for (const Sample& s : loops[li].sections.samples) {
         const double rel = std::fmod(s.s - u.s0 + c.length(), c.length());
         if (rel <= u.length) {
-          ++kinds[static_cast<int>(s.type)];
+          kinds.add(s.type);
           tightest_round_waste = std::max(tightest_round_waste, -s.kappa);
         }
         const double d = std::min(std::abs(s.s - mid_s), c.length() - std::abs(s.s - mid_s));
         if (d < nearest_d) { nearest_d = d; nearest = &s; }
       }
       // A stretch shorter than a sample step holds no sample: the nearest one speaks for it.
-      if (kinds[0] + kinds[1] + kinds[2] + kinds[3] == 0 && nearest) {
-        ++kinds[static_cast<int>(nearest->type)];
+      if (kinds.total() == 0 && nearest) {
+        kinds.add(nearest->type);
         tightest_round_waste = std::max(tightest_round_waste, -nearest->kappa);
       }
       const bool any_closure = std::any_of(loops[li].sections.samples.begin(), loops[li].sections.samples.end(),
                                            [](const Sample& s) { return s.on_closure; });
       if (!any_closure)
         u.reason = "no 2*Rmin disc fits anywhere on the waste side of this loop: the blade cannot turn there";
-      else if (kinds[3] >= kinds[2] && kinds[3] > 0)
+      else if (kinds.of(SectionType::S) >= kinds.of(SectionType::I) && kinds.of(SectionType::S) > 0)
         u.reason = "tighter than Rmin inside the closure (S): no branch from a neighbouring cut reaches it";
-      else if (kinds[2] > 0)
+      else if (kinds.of(SectionType::I) > 0)
         u.reason = "inside the closure (I) with no way in from the waste the cut starts from";
       else
         u.reason = "no loop in waste could reach it (C)";
@@ -271,13 +272,13 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
           const Point pilot = it != smp.end() ? it->disc_centre : start.p;
           std::optional<Connection> best_c;
           double best_h = 0;
-          for (int k = 0; k < 16; ++k) {
-            const double th = k * kPi / 8;
+          for (int k = 0; k < tuning::kPilotHeadings; ++k) {
+            const double th = 2.0 * kPi * k / tuning::kPilotHeadings;
             const Connection c = connect({pilot, th}, start, ctx, ConnectLevel::Single);
             if (c.ok && (!best_c || c.length < best_c->length)) { best_c = c; best_h = th; }
           }
-          for (int k = 0; k < 4 && !best_c; ++k) {
-            const double th = k * kPi / 2;
+          for (int k = 0; k < tuning::kPilotHeadingsFull && !best_c; ++k) {
+            const double th = 2.0 * kPi * k / tuning::kPilotHeadingsFull;
             const Connection c = connect({pilot, th}, start, ctx, ConnectLevel::Full);
             if (c.ok) { best_c = c; best_h = th; }
           }
@@ -287,7 +288,7 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
           plan.pilot_holes.push_back({static_cast<int>(li), pilot, true, pilot});
           Link l;
           l.id = static_cast<int>(plan.links.size());
-          l.kind = "pilot";
+          l.kind = LinkKind::Pilot;
           l.length = best_c->length;
           plan.links.push_back(l);
           return true;
@@ -298,7 +299,7 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
             for (const DubinsPath& leg : c.legs) path.dubins(leg, MoveKind::Link, -1);
             Link l;
             l.id = static_cast<int>(plan.links.size());
-            l.kind = "travel";
+            l.kind = LinkKind::Travel;
             l.length = c.length;
             plan.links.push_back(l);
             return true;

@@ -5,9 +5,19 @@
 #include <numbers>
 #include <numeric>
 
+#include "planner/tuning.hpp"
+
 namespace kerf::planner {
 
 using geometry::Point;
+
+geometry::Pose leaving_pose(const Sample& s, int dir) {
+  return {s.p, dir > 0 ? s.theta_out : s.theta_in + std::numbers::pi};
+}
+
+geometry::Pose arriving_pose(const Sample& s, int dir) {
+  return {s.p, dir > 0 ? s.theta_in : s.theta_out + std::numbers::pi};
+}
 
 double auto_step(const PlannerConfig& cfg, double perimeter) {
   if (cfg.sample_step > 0) return cfg.sample_step;
@@ -221,7 +231,7 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
   // Curvature with hysteresis: tight below Rmin, loose above Rmin*(1+band); in between a
   // sample keeps its predecessor's class, so noise near Rmin makes no slivers.
   const double k_tight = 1.0 / cfg.rmin;
-  const double k_loose = 1.0 / (cfg.rmin * 1.02);
+  const double k_loose = 1.0 / (cfg.rmin * tuning::kHysteresis);
   std::vector<int> tight(n, -1);
   for (size_t k = 0; k < n; ++k) {
     const double ak = std::abs(samples[k].kappa);

@@ -24,6 +24,11 @@ struct Sample {
   SectionType type = SectionType::O;
 };
 
+// The blade's pose at a sample leaving it along the loop (dir +1) or against it (dir -1).
+geometry::Pose leaving_pose(const Sample& s, int dir);
+// The pose arriving at it: the same except at a corner, which is arrived at along one edge.
+geometry::Pose arriving_pose(const Sample& s, int dir);
+
 struct LoopSections {
   std::vector<Sample> samples;
   // Runs of samples with one type: [first, last] indices, cyclic (last < first wraps).

@@ -43,8 +43,7 @@ std::vector<SampleCase> samples() {
 }
 
 nlohmann::json summarize(const planner::Plan& plan) {
-  int counts[4] = {0, 0, 0, 0};
-  for (const auto& s : plan.sections) ++counts[static_cast<int>(s.type)];
+  const auto counts = planner::count_by_type(plan.sections).n;
   double unreachable = 0;
   for (const auto& u : plan.unreachable) unreachable += u.length;
   return {{"sections", {{"O", counts[0]}, {"C", counts[1]}, {"I", counts[2]}, {"S", counts[3]}}},

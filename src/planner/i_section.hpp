@@ -1,0 +1,30 @@
+// I sections (paper IV.D) and the dead ends they form: inside the closure, so the blade
+// cannot turn there. It enters from the end on the closure, follows the curve to the far
+// end (cutting the S branches that leave from it on the way) and reverses out along the
+// same kerf to where it came in.
+// Not here: choosing the branches (s_section.hpp) or where a dead end starts (chains.hpp).
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "planner/s_section.hpp"
+
+namespace kerf::planner {
+
+// A dead end: samples from the last on-closure one (the junction) into the curve next to an
+// S run, followed in direction `dir`, with the S branches hung on its samples.
+struct Tail {
+  std::vector<size_t> samples;  // from where the tail starts towards the S run
+  int dir = 1;
+  size_t junction = 0;          // position in `samples` of the last on-closure sample
+  std::map<size_t, std::vector<Branch>> branches;  // by position in `samples`
+  // The poses branches may leave from, in order.
+  BranchAnchor anchor(const LoopCutter& cut) const;
+};
+
+// Links to the tail's first pose (if the blade is not there), follows it with its branches
+// and backs out to that pose. False (and nothing cut) when the link in cannot be made.
+bool cut_i_section(LoopCutter& cut, const Tail& tail);
+
+}  // namespace kerf::planner

@@ -1,0 +1,314 @@
+#include "planner/s_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "planner/coverage.hpp"
+#include "planner/pass.hpp"
+#include "planner/tuning.hpp"
+
+namespace kerf::planner {
+
+using geometry::Point;
+using geometry::Pose;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Chooses branches for one S run (see s_section.hpp). The curve of the run is sampled at a
+// fine spacing; a branch covers the fine points its path passes within `cover` of.
+class SSolver {
+ public:
+  SSolver(const SSectionInput& in, const std::vector<BranchAnchor>& anchors, const PlannerConfig& cfg,
+          const WasteMap& waste);
+  std::vector<AnchoredBranch> solve();
+
+ private:
+  struct Candidate {
+    size_t origin;
+    std::vector<DubinsPath> legs;
+    double length;
+  };
+  // A pose a branch may leave from: of an anchor, or of a chosen branch (parent >= 0).
+  struct Origin {
+    Pose at;
+    size_t anchor, pos;
+    long parent = -1;
+    size_t parent_pose = 0;
+  };
+  struct Chosen {
+    size_t anchor, pos;
+    long parent;
+    size_t parent_pose;
+    std::vector<DubinsPath> legs;
+  };
+
+  double s_of(size_t i) const { return s_begin_ + s_len_ * static_cast<double>(i) / static_cast<double>(steps_); }
+  std::vector<Point> path_points(const std::vector<DubinsPath>& legs) const;
+  std::vector<size_t> covered_by(const std::vector<Point>& pts) const { return near_polyline(fine_, pts, cover_); }
+  void choose(const Candidate& c);
+  std::optional<Candidate> first_feasible(std::vector<Candidate>& cands, size_t max_tries) const;
+  void dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const;
+  std::optional<Candidate> pass_candidate(double s, int dir);
+  std::vector<Candidate> candidates_for(size_t i);
+  void reach_corners();
+  void cover_the_rest();
+  Branch build(size_t ci) const;
+
+  const SSectionInput& in_;
+  const PlannerConfig& cfg_;
+  const WasteMap& waste_;
+  const double cover_, reach_, chord_tol_, stop_cost_, branch_pitch_;
+  double s_begin_ = 0.0, s_len_ = 0.0, fine_step_ = 0.0;
+  size_t steps_ = 1;
+  std::vector<Point> fine_;
+  std::vector<bool> done_;
+  std::vector<Origin> origins_;
+  std::vector<Chosen> chosen_;
+  // The circle past a tangent point does not depend on what is chosen: computed once.
+  std::map<std::pair<long, int>, DubinsSegment> beyond_at_;
+};
+
+SSolver::SSolver(const SSectionInput& in, const std::vector<BranchAnchor>& anchors, const PlannerConfig& cfg,
+                 const WasteMap& waste)
+    : in_(in),
+      cfg_(cfg),
+      waste_(waste),
+      cover_(tuning::kCoverAim * cfg.coverage_tol),
+      reach_(tuning::kBranchReachRmin * cfg.rmin),
+      chord_tol_(0.25 * cfg.waste_tol),
+      stop_cost_(2.0 * cfg.coverage_tol + tuning::kStopCostMm),
+      branch_pitch_(cfg.tooth_pitch < 0 ? in.step : cfg.tooth_pitch) {
+  const Curve& curve = *in.curve;
+  s_begin_ = in.run.front().s;
+  s_len_ = std::fmod(in.run.back().s - s_begin_ + curve.length(), curve.length());
+  fine_step_ = 0.5 * cover_;
+  steps_ = std::max<size_t>(1, static_cast<size_t>(std::ceil(s_len_ / fine_step_)));
+  fine_.resize(steps_ + 1);
+  done_.assign(steps_ + 1, false);
+  for (size_t i = 0; i <= steps_; ++i) fine_[i] = curve.point_at(s_of(i));
+  for (size_t a = 0; a < anchors.size(); ++a)
+    for (size_t pos = 0; pos < anchors[a].poses.size(); ++pos) origins_.push_back({anchors[a].poses[pos], a, pos});
+}
+
+std::vector<Point> SSolver::path_points(const std::vector<DubinsPath>& legs) const {
+  std::vector<Point> pts;
+  for (const DubinsPath& leg : legs)
+    for (const Pose& p : sample(leg, tuning::kPathSampleStep, chord_tol_)) pts.push_back(p.p);
+  return pts;
+}
+
+void SSolver::choose(const Candidate& c) {
+  const Origin o = origins_[c.origin];
+  chosen_.push_back({o.anchor, o.pos, o.parent, o.parent_pose, c.legs});
+  const long me = static_cast<long>(chosen_.size()) - 1;
+  const std::vector<Pose> poses = branch_poses(c.legs);
+  for (size_t k = 1; k + 1 < poses.size(); ++k) origins_.push_back({poses[k], o.anchor, o.pos, me, k});
+  for (size_t i : covered_by(path_points(c.legs))) done_[i] = true;
+}
+
+// The shortest of `cands` that stays in waste, trying at most `max_tries`.
+std::optional<SSolver::Candidate> SSolver::first_feasible(std::vector<Candidate>& cands, size_t max_tries) const {
+  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+  size_t tries = 0;
+  for (const Candidate& c : cands) {
+    if (++tries > max_tries) break;
+    bool ok = true;
+    for (const DubinsPath& leg : c.legs) ok = ok && waste_.path_in_waste(leg);
+    if (ok) return c;
+  }
+  return std::nullopt;
+}
+
+// Dubins paths from every origin within reach; `max_turn` (rad) drops loops.
+void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const {
+  for (size_t oi = 0; oi < origins_.size(); ++oi) {
+    if (geometry::distance(origins_[oi].at.p, goal.p) > reach_) continue;
+    for (const DubinsPath& p : dubins_words_by_length(origins_[oi].at, goal, cfg_.rmin)) {
+      double turn = 0.0;
+      for (const DubinsSegment& seg : p.segments) turn += std::abs(seg.sweep);
+      if (turn <= max_turn) out.push_back({oi, {p}, p.length});
+    }
+  }
+}
+
+// A pass tangent at s in direction dir, if the curve bends towards the material there
+// tighter than Rmin: the approach from the nearest origin and the circle past s.
+std::optional<SSolver::Candidate> SSolver::pass_candidate(double s, int dir) {
+  const Curve& curve = *in_.curve;
+  const double kq = curve.curvature_at(s, 0.5 * in_.step);  // material on the left: + = convex
+  if (kq * cfg_.rmin <= tuning::kHysteresis) return std::nullopt;
+  const Pose at{curve.point_at(s), curve.heading_at(s) + (dir < 0 ? kPi : 0.0)};
+  // A pass that needs more than half a turn to line up is a loop in waste: that stretch is
+  // a pilot hole's job, not a branch's.
+  std::vector<Candidate> cands;
+  dubins_from_origins(at, cands, kPi);
+  auto c = first_feasible(cands, tuning::kMaxPassApproaches);
+  if (!c) return std::nullopt;
+  const auto key = std::make_pair(std::lround(s * 1e3), dir);
+  auto it = beyond_at_.find(key);
+  if (it == beyond_at_.end()) it = beyond_at_.emplace(key, pass_beyond(at, dir, waste_, cfg_.rmin, cover_)).first;
+  const DubinsSegment& beyond = it->second;
+  if (beyond.length > 0) {
+    c->legs.push_back(as_path(beyond));
+    c->length += beyond.length;
+  }
+  return c;
+}
+
+// Candidates for fine point i: the shortest tangent arcs from the origins, and the passes
+// whose tangent point is near enough that the circle may still cut point i.
+std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
+  const Curve& curve = *in_.curve;
+  const Point q = fine_[i];
+  std::vector<Candidate> cands;
+  for (size_t oi = 0; oi < origins_.size(); ++oi) {
+    if (geometry::distance(origins_[oi].at.p, q) > reach_) continue;
+    if (auto arc = tangent_arc(origins_[oi].at, q, cfg_.rmin)) cands.push_back({oi, {as_path(*arc)}, arc->length});
+  }
+  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+  if (cands.size() > tuning::kMaxArcCandidates) cands.resize(tuning::kMaxArcCandidates);
+  const double s_i = s_of(i);
+  const double pass_stride = std::max(1.0, in_.step / 2.0);
+  const double window = tuning::kPassSearchRmin * cfg_.rmin;
+  for (double s = std::max(0.0, s_i - s_begin_ - window); s <= std::min(s_len_, s_i - s_begin_ + window);
+       s += pass_stride) {
+    const double kq = curve.curvature_at(s_begin_ + s, 0.5 * in_.step);
+    if (kq * cfg_.rmin <= tuning::kHysteresis) continue;
+    const double half = std::sqrt(2.0 * cover_ / (kq - 1.0 / cfg_.rmin));
+    if (std::abs(s_begin_ + s - s_i) > tuning::kPassWindowHalfWidths * half) continue;
+    for (int dir : {1, -1})
+      if (auto c = pass_candidate(s_begin_ + s, dir)) cands.push_back(std::move(*c));
+  }
+  return cands;
+}
+
+// Corners first: each reached along the bisector of its waste wedge by a Dubins path, so
+// the tip of a cusp is cut exactly and later branches may leave from along its axis.
+void SSolver::reach_corners() {
+  for (const Sample& sm : in_.run) {
+    if (!sm.corner) continue;
+    const double bisector = sm.theta_in + 0.5 * std::remainder(sm.theta_out + kPi - sm.theta_in, 2 * kPi);
+    std::vector<Candidate> cands;
+    dubins_from_origins({sm.p, bisector}, cands, INFINITY);
+    if (auto c = first_feasible(cands, cands.size())) choose(*c);
+  }
+}
+
+// Then greedily: for the first point not yet cut, the feasible branch that cuts the most
+// new curve per mm of travel (out and back). Where nothing cuts more than the saw-tooth
+// pitch, the next target is a pitch on.
+void SSolver::cover_the_rest() {
+  for (size_t i = 0; i <= steps_; ++i) {
+    if (done_[i]) continue;
+    double best_score = -1;
+    size_t best_gain = 0;
+    std::optional<Candidate> best;
+    size_t feasible = 0;
+    for (const Candidate& c : candidates_for(i)) {
+      if (feasible >= tuning::kMaxFeasibleArcs && c.legs.size() == 1) continue;
+      const std::vector<Point> pts = path_points(c.legs);
+      if (c.legs.size() == 1 && !waste_.polyline_in_waste(pts)) continue;
+      ++feasible;
+      const std::vector<size_t> cov = covered_by(pts);
+      if (std::find(cov.begin(), cov.end(), i) == cov.end()) continue;
+      size_t gain = 0;
+      for (size_t j : cov) gain += done_[j] ? 0 : 1;
+      const double score = static_cast<double>(gain) / (2.0 * c.length + stop_cost_);
+      if (score > best_score) {
+        best_score = score;
+        best_gain = gain;
+        best = c;
+      }
+    }
+    if (!best) continue;
+    choose(*best);
+    if (static_cast<double>(best_gain) * fine_step_ < branch_pitch_) {
+      const size_t skip = static_cast<size_t>(branch_pitch_ / fine_step_);
+      for (size_t j = i; j <= std::min(steps_, i + skip); ++j) done_[j] = true;
+    }
+  }
+}
+
+Branch SSolver::build(size_t ci) const {
+  Branch b{chosen_[ci].legs, in_.section, {}};
+  for (size_t cj = ci + 1; cj < chosen_.size(); ++cj)
+    if (chosen_[cj].parent == static_cast<long>(ci)) b.subs.push_back({chosen_[cj].parent_pose, build(cj)});
+  return b;
+}
+
+std::vector<AnchoredBranch> SSolver::solve() {
+  reach_corners();
+  cover_the_rest();
+  std::vector<AnchoredBranch> out;
+  for (size_t ci = 0; ci < chosen_.size(); ++ci)
+    if (chosen_[ci].parent < 0) out.push_back({chosen_[ci].anchor, chosen_[ci].pos, build(ci)});
+  return out;
+}
+
+}  // namespace
+
+std::vector<Pose> branch_poses(const std::vector<DubinsPath>& legs) {
+  std::vector<Pose> out;
+  for (const DubinsPath& leg : legs) {
+    const std::vector<Pose> poses = sample(leg, tuning::kBranchPoseStep, 0.01);
+    out.insert(out.end(), poses.begin() + (out.empty() ? 0 : 1), poses.end());
+  }
+  return out;
+}
+
+std::optional<DubinsSegment> tangent_arc(const Pose& from, Point to, double rmin) {
+  const Point d = to - from.p;
+  const Point t{std::cos(from.theta), std::sin(from.theta)};
+  const double ahead = geometry::dot(d, t), left = geometry::cross(t, d);
+  if (ahead <= 0) return std::nullopt;
+  const double dd = geometry::dot(d, d);
+  DubinsSegment seg;
+  seg.start = from;
+  const double k = 2.0 * left / dd;
+  if (std::abs(k) * rmin > 1.0) return std::nullopt;
+  if (std::abs(left) <= 1e-12 * std::sqrt(dd)) {
+    seg.kind = SegmentKind::Straight;
+    seg.length = std::sqrt(dd);
+    seg.end = {to, from.theta};
+    return seg;
+  }
+  seg.kind = k > 0 ? SegmentKind::Left : SegmentKind::Right;
+  seg.radius = 1.0 / std::abs(k);
+  seg.sweep = 2.0 * std::atan2(left, ahead);
+  seg.length = std::abs(seg.sweep) * seg.radius;
+  const double side = k > 0 ? 1.0 : -1.0;
+  seg.centre = from.p + (side * seg.radius) * Point{-t.y, t.x};
+  seg.end = {to, from.theta + seg.sweep};
+  return seg;
+}
+
+std::vector<AnchoredBranch> plan_s_section(const SSectionInput& in, const std::vector<BranchAnchor>& anchors,
+                                           const PlannerConfig& cfg, const WasteMap& waste) {
+  if (in.run.empty() || anchors.empty()) return {};
+  return SSolver(in, anchors, cfg, waste).solve();
+}
+
+void cut_branch(LoopCutter& cut, const Branch& b) {
+  PathBuilder& path = cut.path();
+  const size_t here = path.kerf_stack().size() - 1;
+  cut.mark(b.section, 0);
+  if (b.subs.empty()) {
+    for (const DubinsPath& leg : b.legs) path.dubins(leg, MoveKind::S, b.section);
+  } else {
+    const std::vector<Pose> poses = branch_poses(b.legs);
+    for (size_t k = 1; k < poses.size(); ++k) {
+      const double ds = geometry::distance(poses[k - 1].p, poses[k].p);
+      const double kappa = ds > 0 ? (poses[k].theta - poses[k - 1].theta) / ds : 0.0;
+      path.step(poses[k], kappa, MoveKind::S, b.section, 1);
+      for (const auto& [idx, sub] : b.subs)
+        if (idx == k) cut_branch(cut, sub);
+    }
+  }
+  cut.retrace_from(here);
+}
+
+}  // namespace kerf::planner

@@ -1,0 +1,96 @@
+// Every tuning constant of the section planner, named once, each with why it has its value
+// and the test that fails if it is wrong. Lengths in mm, angles in radians; factors of Rmin
+// or of a tolerance are plain numbers. Not here: user settings (config.hpp) and the Dubins
+// solver's own numerics (dubins.cpp).
+#pragma once
+
+#include <cstddef>
+
+namespace kerf::planner::tuning {
+
+// Hysteresis band on Rmin: a curvature between 1/Rmin and 1/(1.02 Rmin) keeps its
+// neighbour's class, so a circle drawn at Rmin does not flicker between S and I, and a
+// pass only counts where the curve is clearly tighter than the blade.
+// Pinned by: Sections.SameSectionsWhateverTheFlatteningDensity, SSection.* tests.
+inline constexpr double kHysteresis = 1.02;
+
+// Branches, passes and C touches aim within this fraction of coverage_tol: coverage is
+// measured at kCoverageMeasured, so the plan keeps a margin the checker can rely on.
+// Pinned by: Samples.PlansPassCheckAndMatchGoldenSummaries, CSection.TouchesCoverTheArc.
+inline constexpr double kCoverAim = 0.8;
+// Coverage counts a point cut within this fraction of coverage_tol: slightly stricter than
+// the promise, so the independent checker (which measures at coverage_tol) agrees.
+// Pinned by: RandomShapes.PlanPassesIndependentCheck, Coverage.*.
+inline constexpr double kCoverageMeasured = 0.9;
+
+// S branches: origins farther than this many Rmin from the target cannot give a short
+// branch. Pinned by: PaperCardioid.* (the cusp is reached from far out).
+inline constexpr double kBranchReachRmin = 3.0;
+// S branches: at most this many tangent arcs (shortest first) are tried per target point;
+// longer arcs are never chosen by cut-per-mm. Pinned by: Samples golden summaries.
+inline constexpr size_t kMaxArcCandidates = 96;
+// S branches: once this many arcs proved feasible, further single arcs are skipped (the
+// waste test is the cost). Pinned by: Samples golden summaries.
+inline constexpr size_t kMaxFeasibleArcs = 24;
+// S passes: only the shortest few Dubins approaches are tested against the waste; a pass
+// whose short approaches all cross material is a pilot hole's job.
+// Pinned by: PaperCardioid.*, SSection.PassCutsAStretch.
+inline constexpr size_t kMaxPassApproaches = 8;
+// S branches: a stop and a reversal cost as much as this much travel (mm) on top of
+// 2 * coverage_tol, so many tiny branches lose to one longer one. Pinned by: PaperCardioid.*.
+inline constexpr double kStopCostMm = 10.0;
+// S branches: a pass is a candidate for a point when its tangent point lies within this
+// many half-widths of the stretch it clears. Pinned by: PaperCardioid.*.
+inline constexpr double kPassWindowHalfWidths = 1.5;
+// S branches: tangent points of passes are tried this many Rmin either side of a target,
+// and tails extend this many Rmin towards the middle of their chain, so a cusp can be
+// reached from far out. Pinned by: PaperCardioid.*.
+inline constexpr double kPassSearchRmin = 2.0;
+// Poses along a branch at which sub-branches may leave (mm); the same spacing plans and
+// cuts, so positions agree. Pinned by: PaperCardioid.*.
+inline constexpr double kBranchPoseStep = 2.0;
+// Longest chord when a branch or path is sampled for waste and coverage tests (mm).
+// Pinned by: RandomShapes.PlanPassesIndependentCheck.
+inline constexpr double kPathSampleStep = 5.0;
+
+// C touches: a straight touch is at most this many sample steps long either side, so a
+// touch never spans a bend the samples would show. Pinned by: CSection.TouchesCoverTheArc.
+inline constexpr double kTouchHalfSteps = 3.0;
+
+// Links may first back up along fresh kerf by at most this many Rmin: beyond that a
+// reversal is longer than any loop in waste. Pinned by: Samples golden summaries.
+inline constexpr double kMaxBackUpRmin = 4.0;
+// ... trying a back-up point every Rmin / this (mm). Pinned by: Samples golden summaries.
+inline constexpr double kBackUpStridesPerRmin = 16.0;
+
+// Connect (paper Algorithm 2): the mirror point of a 2 Rmin reorientation disc lies this
+// many Rmin from the pose. Geometry, not tuning; named so it is written once.
+inline constexpr double kMirrorRmin = 4.0;
+// Connect search: at most this many via points, nearest first. Pinned by:
+// RandomShapes.PlanPassesIndependentCheck (links that need a via).
+inline constexpr size_t kMaxVias = 16;
+// Connect search: headings tried at each via point (evenly spaced).
+inline constexpr int kViaHeadings = 8;
+
+// Pilot holes inside holes: headings tried for the blade going in (evenly spaced), first
+// with single links, then this coarser set with the full link search.
+// Pinned by: Samples golden summaries (plate_holes.dxf).
+inline constexpr int kPilotHeadings = 16;
+inline constexpr int kPilotHeadingsFull = 4;
+
+// --pilot-holes auto (pilot_cover.cpp), all pinned by Samples.SquareInSquareCompleteFromPilotHoles
+// and RandomShapes.PlanPassesIndependentCheck (its pilot-hole leg):
+// at most this many holes: a drawing that needs more wants a smaller Rmin, not a sieve;
+inline constexpr size_t kMaxHoles = 64;
+// a hole must cut at least this much new curve (mm), or this fraction of what is left of
+// its stretch (a short stretch is finished by one hole, however little it is);
+inline constexpr double kMinGainMm = 1.0;
+inline constexpr double kMinGainOfStretch = 0.9;
+// drilling and putting the blade in costs as much as this many Rmin of travel;
+inline constexpr double kDrillCostRmin = 2.0;
+// the shortest this-many approaches from candidate holes are tested against the waste;
+inline constexpr size_t kMaxPilotApproaches = 12;
+// at most this many samples of one uncut stretch are tried as targets.
+inline constexpr size_t kPilotSamplesPerStretch = 40;
+
+}  // namespace kerf::planner::tuning
