@@ -5,6 +5,7 @@ kerf_library(kerf_planner
     plan.cpp
     curve.cpp
     waste_map.cpp
+    closure.cpp
     sections.cpp
     connect.cpp
     path_builder.cpp
@@ -18,6 +19,7 @@ kerf_library(kerf_planner
     loop_planner.cpp
     pass.cpp
     pilot_cover.cpp
+    unreachable.cpp
     section_planner.cpp
   PUBLIC_DEPS kerf_geometry
   PRIVATE_DEPS kerf_geometry_cgal)

@@ -61,6 +61,26 @@ std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,
   return out;
 }
 
+std::vector<Stretch> uncovered_stretches(const std::vector<bool>& covered) {
+  const size_t m = covered.size();
+  const auto first_cut = std::find(covered.begin(), covered.end(), true);
+  if (first_cut == covered.end()) return m == 0 ? std::vector<Stretch>{} : std::vector<Stretch>{{0, m}};
+  std::vector<Stretch> out;
+  const size_t start = static_cast<size_t>(first_cut - covered.begin());
+  for (size_t i = 0; i < m;) {
+    const size_t a = (start + i) % m;
+    if (covered[a]) {
+      ++i;
+      continue;
+    }
+    size_t cnt = 0;
+    while (cnt < m && !covered[(a + cnt) % m]) ++cnt;
+    out.push_back({a, cnt});
+    i += cnt;
+  }
+  return out;
+}
+
 size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg) {
   size_t marked = 0;
   for (size_t k : near_polyline(mask.at, pts, covered_within(cfg)))

@@ -27,6 +27,14 @@ CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve,
 std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,
                                   const std::vector<geometry::Point>& pts, double tol);
 
+// A maximal run of uncovered samples, cyclic: `count` samples from `first`.
+struct Stretch {
+  size_t first = 0, count = 0;
+};
+// Every uncovered stretch of a cyclic mask, in order from the first covered sample; the
+// whole mask as one stretch when nothing is covered.
+std::vector<Stretch> uncovered_stretches(const std::vector<bool>& covered);
+
 // Returns how many were not marked before.
 size_t mark_covered(CoverageMask& mask, const std::vector<geometry::Point>& pts, const PlannerConfig& cfg);
 

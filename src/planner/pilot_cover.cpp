@@ -44,14 +44,14 @@ struct Excursion {
 
 class PilotCover {
  public:
-  PilotCover(const PlannerConfig& cfg, const WasteMap& waste, const std::vector<PilotLoop>& loops, PathBuilder& path)
+  PilotCover(const PlannerConfig& cfg, const WasteMap& waste, const std::vector<const LoopInput*>& loops, PathBuilder& path)
       : cfg_(cfg), waste_(waste), loops_(loops), path_(path) {}
 
   std::vector<PilotHole> run() {
     std::vector<PilotHole> holes;
     const std::vector<PathRun> runs = path_.runs();
     std::vector<CoverageMask> masks;
-    for (const PilotLoop& l : loops_) masks.push_back(coverage_mask(runs, *l.curve, cfg_));
+    for (const LoopInput* l : loops_) masks.push_back(coverage_mask(runs, *l->curve, cfg_));
     const double drill_cost = tuning::kDrillCostRmin * cfg_.rmin;
     while (holes.size() < kMaxHoles) {
       std::optional<Excursion> best;
@@ -75,14 +75,14 @@ class PilotCover {
       if (!best) break;
       emit(*best);
       mark_covered(masks[best->loop], points_of(*best), cfg_);
-      holes.push_back({loops_[best->loop].loop_id, best->approach.hole, true, best->approach.start.p});
+      holes.push_back({loops_[best->loop]->loop_id, best->approach.hole, true, best->approach.start.p});
     }
     return holes;
   }
 
  private:
-  const Sample& smp(size_t li, size_t k) const { return loops_[li].sections->samples[k]; }
-  size_t count(size_t li) const { return loops_[li].sections->samples.size(); }
+  const Sample& smp(size_t li, size_t k) const { return loops_[li]->sections->samples[k]; }
+  size_t count(size_t li) const { return loops_[li]->sections->samples.size(); }
 
   Pose pose_of(size_t li, size_t k, int dir) const { return leaving_pose(smp(li, k), dir); }
 
@@ -90,8 +90,8 @@ class PilotCover {
   std::vector<std::pair<size_t, double>> candidate_samples(size_t li, const CoverageMask& mask) const {
     std::vector<std::pair<size_t, double>> out;
     const std::vector<bool>& cov = mask.covered;
-    const size_t m = cov.size(), n = count(li);
-    const double len = loops_[li].curve->length(), h = loops_[li].sections->step;
+    const size_t n = count(li);
+    const double len = loops_[li]->curve->length(), h = loops_[li]->sections->step;
     std::vector<bool> taken(n, false);
     auto add_stretch = [&](size_t a, size_t cnt) {
       const double s0 = mask.s_of(a), left = mask.step * static_cast<double>(cnt);
@@ -108,20 +108,7 @@ class PilotCover {
           out.push_back({ks[i], left});
         }
     };
-    const auto first_cut = std::find(cov.begin(), cov.end(), true);
-    if (first_cut == cov.end()) {
-      add_stretch(0, m);
-      return out;
-    }
-    const size_t start = static_cast<size_t>(first_cut - cov.begin());
-    for (size_t i = 0; i < m;) {
-      const size_t a = (start + i) % m;
-      if (cov[a]) { ++i; continue; }
-      size_t cnt = 0;
-      while (cnt < m && !cov[(a + cnt) % m]) ++cnt;
-      add_stretch(a, cnt);
-      i += cnt;
-    }
+    for (const Stretch& st : uncovered_stretches(cov)) add_stretch(st.first, st.count);
     return out;
   }
 
@@ -189,10 +176,10 @@ class PilotCover {
     const size_t n = count(li);
     const auto uncut_between = [&](double s_from, double s_to) {
       // Any uncut coverage sample between two curve positions (s_to ahead of s_from in dir).
-      const double len = loops_[li].curve->length();
+      const double len = loops_[li]->curve->length();
       const double span = std::fmod((s_to - s_from) * dir + 2.0 * len, len);
       for (double u = 0.0; u <= span; u += mask.step) {
-        const double s = loops_[li].curve->wrap(s_from + dir * u);
+        const double s = loops_[li]->curve->wrap(s_from + dir * u);
         const size_t idx = static_cast<size_t>(std::llround(s / mask.step)) % mask.covered.size();
         if (!mask.covered[idx]) return true;
       }
@@ -249,17 +236,17 @@ class PilotCover {
   void emit(const Excursion& e) {
     path_.begin_cut(e.approach.start);
     if (e.approach.path) path_.dubins(*e.approach.path, MoveKind::Link, -1);
-    const PilotLoop& l = loops_[e.loop];
+    const LoopInput& l = *loops_[e.loop];
     for (const auto& [k, pose] : e.follow) {
       const Sample& s = smp(e.loop, k);
-      path_.step(pose, s.corner ? 0.0 : e.dir * s.kappa, move_kind(s.type), (*l.sample_section)[k], 1);
+      path_.step(pose, s.corner ? 0.0 : e.dir * s.kappa, move_kind(s.type), l.sample_section[k], 1);
     }
-    if (e.pass) path_.dubins(as_path(*e.pass), MoveKind::S, (*l.sample_section)[e.sample]);
+    if (e.pass) path_.dubins(as_path(*e.pass), MoveKind::S, l.sample_section[e.sample]);
   }
 
   const PlannerConfig& cfg_;
   const WasteMap& waste_;
-  const std::vector<PilotLoop>& loops_;
+  const std::vector<const LoopInput*>& loops_;
   PathBuilder& path_;
   std::map<std::tuple<size_t, size_t, int>, std::optional<Approach>> cache_;
 };
@@ -267,7 +254,7 @@ class PilotCover {
 }  // namespace
 
 std::vector<PilotHole> cut_from_pilot_holes(const PlannerConfig& cfg, const WasteMap& waste,
-                                            const std::vector<PilotLoop>& loops, PathBuilder& path) {
+                                            const std::vector<const LoopInput*>& loops, PathBuilder& path) {
   return PilotCover(cfg, waste, loops, path).run();
 }
 

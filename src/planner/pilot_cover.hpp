@@ -12,6 +12,7 @@
 
 #include "planner/config.hpp"
 #include "planner/curve.hpp"
+#include "planner/loop_cutter.hpp"
 #include "planner/path_builder.hpp"
 #include "planner/plan.hpp"
 #include "planner/sections.hpp"
@@ -19,15 +20,8 @@
 
 namespace kerf::planner {
 
-struct PilotLoop {
-  int loop_id = 0;
-  const Curve* curve = nullptr;
-  const LoopSections* sections = nullptr;
-  const std::vector<int>* sample_section = nullptr;  // global section id of each sample
-};
-
 // Appends the cuts to `path` (each starting a new cut) and returns the holes it drilled.
 std::vector<PilotHole> cut_from_pilot_holes(const PlannerConfig& cfg, const WasteMap& waste,
-                                            const std::vector<PilotLoop>& loops, PathBuilder& path);
+                                            const std::vector<const LoopInput*>& loops, PathBuilder& path);
 
 }  // namespace kerf::planner

@@ -23,6 +23,16 @@ inline constexpr double kCoverAim = 0.8;
 // Pinned by: RandomShapes.PlanPassesIndependentCheck, Coverage.*.
 inline constexpr double kCoverageMeasured = 0.9;
 
+// Closure: a sample is on the closure when its 2*Rmin disc is free within this fraction of
+// the disc (plus 2 waste_tol): every path that relies on the disc is checked against the
+// waste on its own, and polygons drawn for circles need that slack.
+// Pinned by: Sections.LoosePlateIsAllOutside, Samples golden summaries (circle_r120.svg).
+inline constexpr double kDiscSlack = 0.01;
+// Closure: a disc sliding between two on-closure runs may shrink by this fraction of its
+// radius and still count as joining them (the straight slide cuts corners a rolling disc
+// would not). Pinned by: Samples golden summaries (plate_holes.dxf, keyhole.svg).
+inline constexpr double kSlideDiscShrink = 0.125;
+
 // S branches: origins farther than this many Rmin from the target cannot give a short
 // branch. Pinned by: PaperCardioid.* (the cusp is reached from far out).
 inline constexpr double kBranchReachRmin = 3.0;
@@ -69,6 +79,8 @@ inline constexpr double kMirrorRmin = 4.0;
 // Connect search: at most this many via points, nearest first. Pinned by:
 // RandomShapes.PlanPassesIndependentCheck (links that need a via).
 inline constexpr size_t kMaxVias = 16;
+// Connect search: via points are the disc centres of about this many samples of each loop.
+inline constexpr size_t kViaPointsPerLoop = 32;
 // Connect search: headings tried at each via point (evenly spaced).
 inline constexpr int kViaHeadings = 8;
 
@@ -92,5 +104,15 @@ inline constexpr double kDrillCostRmin = 2.0;
 inline constexpr size_t kMaxPilotApproaches = 12;
 // at most this many samples of one uncut stretch are tried as targets.
 inline constexpr size_t kPilotSamplesPerStretch = 40;
+
+// Remedies for unreachable stretches (unreachable.cpp): a pilot hole is looked for up to
+// this many Rmin from the stretch, at Rmin / kRemedyStepsPerRmin (at least 1 mm) apart, in a
+// fan of +-kRemedyFanSteps steps of kRemedyFanStep rad about the normal (+-80 degrees).
+// Pinned by: Samples.PlansPassCheckAndMatchGoldenSummaries (square_in_square.svg proposals)
+// and Samples.SquareInSquareCompleteFromPilotHoles.
+inline constexpr double kRemedyReachRmin = 6.0;
+inline constexpr double kRemedyStepsPerRmin = 50.0;
+inline constexpr int kRemedyFanSteps = 8;
+inline constexpr double kRemedyFanStep = 3.14159265358979323846 / 18.0;
 
 }  // namespace kerf::planner::tuning

@@ -91,11 +91,10 @@ TEST(Sections, NarrowSlotIsInteriorWithSawToothEnd) {
   geometry::Polyline ring{{0, 0}, {270, 0}, {270, 300}, {330, 300}, {330, 0}, {600, 0}, {600, 600}, {0, 600}};
   const planner::Plan plan = planner::SectionPlanner(planner::PlannerConfig{}).solve(
       geometry::build_outline({{ring, "slot"}}, {}));
-  int counts[4] = {0, 0, 0, 0};
-  for (const auto& s : plan.sections) ++counts[static_cast<int>(s.type)];
-  EXPECT_GE(counts[static_cast<int>(planner::SectionType::I)], 2);
-  EXPECT_GE(counts[static_cast<int>(planner::SectionType::S)], 1);
-  EXPECT_GE(counts[static_cast<int>(planner::SectionType::C)], 4);
+  const planner::TypeCounts counts = planner::count_by_type(plan.sections);
+  EXPECT_GE(counts.of(planner::SectionType::I), 2);
+  EXPECT_GE(counts.of(planner::SectionType::S), 1);
+  EXPECT_GE(counts.of(planner::SectionType::C), 4);
   EXPECT_GT(plan.reversing_length(), 2 * 250.0);  // both walls reversed out
 }
 
