@@ -4,5 +4,11 @@ kerf_library(kerf_geometry_cgal
   PRIVATE_DEPS CGAL::CGAL)
 
 kerf_library(kerf_geometry
-  SOURCES ring.cpp flatten.cpp chain.cpp outline.cpp offset.cpp
+  SOURCES ring.cpp flatten.cpp chain.cpp outline.cpp offset.cpp validate.cpp
   PRIVATE_DEPS kerf_geometry_cgal)
+
+# Invariant checks (geometry/invariant.hpp) are on in Debug builds; this turns them on in any.
+option(KERF_INVARIANTS "check kerf's internal invariants (KERF_ASSERT) in every build type" OFF)
+if(KERF_INVARIANTS)
+  target_compile_definitions(kerf_geometry PUBLIC KERF_INVARIANTS)
+endif()

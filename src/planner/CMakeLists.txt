@@ -20,6 +20,7 @@ kerf_library(kerf_planner
     pass.cpp
     pilot_cover.cpp
     unreachable.cpp
+    validate.cpp
     section_planner.cpp
   PUBLIC_DEPS kerf_geometry
   PRIVATE_DEPS kerf_geometry_cgal)

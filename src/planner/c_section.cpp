@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/invariant.hpp"
 #include "planner/tuning.hpp"
 
 namespace kerf::planner {
@@ -52,7 +53,8 @@ bool cut_c_section(LoopCutter& cut, const std::vector<size_t>& cs, std::optional
   for (const Touch& tch : touches) {
     if (!cut.link_backing_up(tch.entry, MoveKind::C, sec, std::nullopt, path.kerf_stack())) continue;
     if (tch.corner) {
-      cut.link_backing_up(tch.exit, MoveKind::C, sec, std::nullopt, path.kerf_stack());
+      if (cut.link_backing_up(tch.exit, MoveKind::C, sec, std::nullopt, path.kerf_stack()))
+        KERF_ASSERT(cut.at(tch.exit), "a corner touch leaves along the corner's second edge");
     } else if (geometry::distance(tch.entry.p, tch.exit.p) > 0) {
       path.step(tch.exit, 0.0, MoveKind::C, sec, 1);
     }
@@ -62,6 +64,7 @@ bool cut_c_section(LoopCutter& cut, const std::vector<size_t>& cs, std::optional
   if (!cut.link_backing_up(cut.pose_of(*next, dir), move_kind(cut.sample(*next).type), next_sec, std::nullopt,
                            path.kerf_stack()))
     return false;
+  KERF_ASSERT(cut.at(cut.pose_of(*next, dir)), "a C section ends on the sample after it");
   cut.mark(next_sec, dir);
   return true;
 }

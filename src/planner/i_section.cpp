@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/invariant.hpp"
+
 namespace kerf::planner {
 
 BranchAnchor Tail::anchor(const LoopCutter& cut) const {
@@ -34,6 +36,7 @@ bool cut_i_section(LoopCutter& cut, const Tail& tail) {
     branches_at(i);
   }
   cut.retrace_from(base);
+  KERF_ASSERT(cut.at(start), "a dead end is backed out of to where it was entered");
   return true;
 }
 

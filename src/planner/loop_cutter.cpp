@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/invariant.hpp"
 #include "planner/tuning.hpp"
 
 namespace kerf::planner {
@@ -39,6 +40,11 @@ std::vector<BackUp> back_up_points(const PathBuilder& path, const std::vector<si
 
 }  // namespace
 
+bool LoopCutter::at(const geometry::Pose& p) const {
+  const geometry::Pose& b = path_.pose();
+  return geometry::distance(b.p, p.p) <= 1e-6 && std::abs(geometry::wrap_angle(b.theta - p.theta)) <= 1e-6;
+}
+
 void LoopCutter::mark(int section, int dir) {
   if (section < 0) return;
   Section& s = (*book_.sections)[static_cast<size_t>(section)];
@@ -58,6 +64,7 @@ bool LoopCutter::link(const geometry::Pose& to, MoveKind kind, int section) {
   const Connection c = connect(path_.pose(), to, ctx_);
   if (!c.ok) return false;
   for (const DubinsPath& leg : c.legs) path_.dubins(leg, kind, section);
+  KERF_ASSERT(at(to), "a link ends at the pose it was made for");
   return true;
 }
 
@@ -83,6 +90,7 @@ bool LoopCutter::link_backing_up(const geometry::Pose& to, MoveKind kind, int se
     path_.reverse_along(std::vector<size_t>(history.begin() + static_cast<std::ptrdiff_t>(best->j), history.end()));
   }
   for (const DubinsPath& leg : best_c.legs) path_.dubins(leg, kind, section);
+  KERF_ASSERT(at(to), "a link after backing up ends at the pose it was made for");
   if (record && best_c.kind != LinkKind::Direct) {
     Link l;
     l.id = static_cast<int>(book_.links->size());
@@ -97,7 +105,9 @@ bool LoopCutter::link_backing_up(const geometry::Pose& to, MoveKind kind, int se
 
 void LoopCutter::retrace_from(size_t from) {
   const std::vector<size_t>& st = path_.kerf_stack();
+  const geometry::Pose back_to = path_.pose_at(st[from]);
   path_.reverse_along(std::vector<size_t>(st.begin() + static_cast<std::ptrdiff_t>(from), st.end()));
+  KERF_ASSERT(at(back_to), "backing up ends where the retraced kerf began");
 }
 
 }  // namespace kerf::planner

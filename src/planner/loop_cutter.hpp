@@ -54,6 +54,8 @@ class LoopCutter {
   const PlannerConfig& config() const { return cfg_; }
   const WasteMap& waste() const { return waste_; }
   PathBuilder& path() { return path_; }
+  // The blade is at `p`: position within 1e-6 mm, heading within 1e-6 rad (mod 2 pi).
+  bool at(const geometry::Pose& p) const;
 
   // Gives `section` the next place in the cutting order, the first time it is cut.
   void mark(int section, int dir);

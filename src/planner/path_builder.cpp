@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/invariant.hpp"
+
 namespace kerf::planner {
 
 void PathBuilder::end_cut() {
@@ -60,6 +62,9 @@ void PathBuilder::reverse_along(const std::vector<size_t>& indices) {
   if (stack_.size() < indices.size() ||
       !std::equal(indices.begin(), indices.end(), stack_.end() - static_cast<std::ptrdiff_t>(indices.size())))
     throw std::logic_error("reverse_along: not the end of the kerf stack");
+  for (size_t j = 1; j < indices.size(); ++j)
+    KERF_ASSERT(indices[j] > indices[j - 1] && steps_[indices[j]].dir > 0,
+                "the kerf stack holds forward steps in the order they were cut");
   stack_.resize(stack_.size() - indices.size() + 1);
   for (size_t j = indices.size() - 1; j-- > 0;) {
     const Step& arrive = steps_[indices[j + 1]];  // the motion being undone
@@ -72,6 +77,8 @@ void PathBuilder::reverse_along(const std::vector<size_t>& indices) {
     s.pt.kappa = arrive.pt.kappa;
     steps_.push_back(s);
   }
+  KERF_ASSERT(geometry::distance(pose().p, steps_[indices.front()].pt.pose.p) == 0.0,
+              "reversing ends where the retraced kerf began");
 }
 
 std::vector<PathRun> PathBuilder::runs() const {

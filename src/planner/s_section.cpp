@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 
+#include "geometry/invariant.hpp"
 #include "planner/coverage.hpp"
 #include "planner/pass.hpp"
 #include "planner/tuning.hpp"
@@ -249,6 +250,25 @@ std::vector<AnchoredBranch> SSolver::solve() {
   return out;
 }
 
+// A branch leaves from the pose it was planned from, its legs follow each other, and its
+// sub-branches leave from poses along it.
+void validate_branch(const Branch& b, const Pose& from) {
+  KERF_ASSERT(!b.legs.empty(), "a branch moves");
+  Pose at = from;
+  for (const DubinsPath& leg : b.legs) {
+    KERF_ASSERT(geometry::distance(leg.start.p, at.p) <= 1e-6 &&
+                    std::abs(geometry::wrap_angle(leg.start.theta - at.theta)) <= 1e-6,
+                "a branch's leg starts where the one before it ends");
+    at = leg.end;
+  }
+  if (b.subs.empty()) return;
+  const std::vector<Pose> poses = branch_poses(b.legs);
+  for (const auto& [idx, sub] : b.subs) {
+    KERF_ASSERT(idx < poses.size(), "a sub-branch leaves from a pose of its parent");
+    validate_branch(sub, poses[idx]);
+  }
+}
+
 }  // namespace
 
 std::vector<Pose> branch_poses(const std::vector<DubinsPath>& legs) {
@@ -289,12 +309,16 @@ std::optional<DubinsSegment> tangent_arc(const Pose& from, Point to, double rmin
 std::vector<AnchoredBranch> plan_s_section(const SSectionInput& in, const std::vector<BranchAnchor>& anchors,
                                            const PlannerConfig& cfg, const WasteMap& waste) {
   if (in.run.empty() || anchors.empty()) return {};
-  return SSolver(in, anchors, cfg, waste).solve();
+  std::vector<AnchoredBranch> out = SSolver(in, anchors, cfg, waste).solve();
+  if constexpr (kInvariantsOn)
+    for (const AnchoredBranch& b : out) validate_branch(b.branch, anchors[b.anchor].poses[b.pos]);
+  return out;
 }
 
 void cut_branch(LoopCutter& cut, const Branch& b) {
   PathBuilder& path = cut.path();
   const size_t here = path.kerf_stack().size() - 1;
+  KERF_ASSERT(cut.at(b.legs.front().start), "a branch is cut from the pose it was planned from");
   cut.mark(b.section, 0);
   if (b.subs.empty()) {
     for (const DubinsPath& leg : b.legs) path.dubins(leg, MoveKind::S, b.section);

@@ -5,7 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/invariant.hpp"
 #include "geometry/offset.hpp"
+#include "geometry/validate.hpp"
 #include "geometry/ring.hpp"
 #include "planner/closure.hpp"
 #include "planner/coverage.hpp"
@@ -13,6 +15,7 @@
 #include "planner/pilot_cover.hpp"
 #include "planner/tuning.hpp"
 #include "planner/unreachable.hpp"
+#include "planner/validate.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -84,6 +87,10 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
   plan.config = config_;
   plan.target = config_.kerf > 0 ? geometry::offset_into_waste(drawing, 0.5 * config_.kerf) : drawing;
   const geometry::Outline& target = plan.target;
+  if constexpr (kInvariantsOn) {
+    geometry::validate_outline(drawing);
+    geometry::validate_outline(target);
+  }
   const WasteMap waste(target, config_.waste_tol);
 
   // Sections of every loop.
@@ -194,6 +201,7 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
   for (const LoopState& st : loops) to_report.push_back({&st.curve, &st.sections});
   report_uncovered(plan, to_report, waste);
   plan.status = plan.unreachable.empty() ? PlanStatus::Complete : PlanStatus::Incomplete;
+  if constexpr (kInvariantsOn) validate_plan(plan);
   return plan;
 }
 

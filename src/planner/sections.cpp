@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/invariant.hpp"
 #include "planner/closure.hpp"
 #include "planner/tuning.hpp"
+#include "planner/validate.hpp"
 
 namespace kerf::planner {
 
@@ -21,30 +23,28 @@ geometry::Pose arriving_pose(const Sample& s, int dir) {
 
 double auto_step(const PlannerConfig& cfg, double perimeter) {
   if (cfg.sample_step > 0) return cfg.sample_step;
-  return std::clamp(std::min(cfg.rmin / 50.0, perimeter / 64.0), 0.2, 10.0);
+  return std::clamp(std::min(cfg.rmin / tuning::kStepsPerRmin, perimeter / tuning::kMinSamplesPerLoop),
+                    tuning::kMinStepMm, tuning::kMaxStepMm);
 }
 
-LoopSections make_sections(const Curve& curve, const WasteMap& waste, const PlannerConfig& cfg,
-                           bool is_hole) {
-  LoopSections out;
-  const double L = curve.length();
-  const double h = auto_step(cfg, L);
-  const size_t m = std::max<size_t>(8, static_cast<size_t>(std::ceil(L / h)));
-  out.step = L / static_cast<double>(m);
+namespace {
 
-  // Uniform samples plus every corner exactly, so corners are reached, not cut across.
+// Uniform samples `step` apart plus every corner exactly, so corners are reached, not cut
+// across; positions, headings and curvature from the curve model.
+std::vector<Sample> place_samples(const Curve& curve, double step, size_t m) {
+  const double L = curve.length();
+  std::vector<Sample> samples;
   std::vector<double> at(m);
-  for (size_t k = 0; k < m; ++k) at[k] = out.step * static_cast<double>(k);
+  for (size_t k = 0; k < m; ++k) at[k] = step * static_cast<double>(k);
   std::vector<double> corners = curve.corner_positions();
   std::vector<double> all;
   all.reserve(m + corners.size());
   std::merge(at.begin(), at.end(), corners.begin(), corners.end(), std::back_inserter(all));
-  std::vector<Sample>& samples = out.samples;
-  const double tiny = 1e-6 * out.step;
+  const double tiny = 1e-6 * step;
   for (size_t k = 0; k < all.size(); ++k) {
     const double s = all[k];
     const bool is_corner = std::binary_search(corners.begin(), corners.end(), s);
-    if (!samples.empty() && s - samples.back().s < 0.25 * out.step) {
+    if (!samples.empty() && s - samples.back().s < 0.25 * step) {
       // A uniform sample right next to a corner adds nothing but a sliver: keep the corner.
       if (!is_corner || samples.back().corner) continue;
       samples.pop_back();
@@ -58,9 +58,9 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
     // Window of half a step each side: the turning a path through these samples must make;
     // a corner's own turn stays out of its neighbours' windows (it is the corner's alone).
     if (is_corner) {
-      smp.kappa = curve.curvature_at(s, 0.5 * out.step);
+      smp.kappa = curve.curvature_at(s, 0.5 * step);
     } else {
-      double wl = 0.5 * out.step, wr = 0.5 * out.step;
+      double wl = 0.5 * step, wr = 0.5 * step;
       auto it = std::upper_bound(corners.begin(), corners.end(), s);
       if (it != corners.end()) wr = std::min(wr, 0.999 * (*it - s));
       else if (!corners.empty()) wr = std::min(wr, 0.999 * (corners.front() + L - s));
@@ -71,32 +71,35 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
     samples.push_back(smp);
   }
   // The last sample may crowd the first (the loop closes).
-  if (samples.size() > 1 && L - samples.back().s < 0.25 * out.step && !samples.back().corner)
+  if (samples.size() > 1 && L - samples.back().s < 0.25 * step && !samples.back().corner)
     samples.pop_back();
-  // A path through the samples turns between neighbours by the heading change of each
-  // stretch; a sample is as tight as the tighter of its two stretches, so a followed section
-  // never turns tighter than its classification promises.
-  {
-    const size_t n = samples.size();
-    std::vector<double> seg(n);
-    for (size_t k = 0; k < n; ++k) {
-      const size_t j = (k + 1) % n;
-      const double ds = j == 0 ? L - samples[k].s + samples[0].s : samples[j].s - samples[k].s;
-      const double dth = std::remainder(samples[j].theta_in - samples[k].theta_out, 2.0 * std::numbers::pi);
-      seg[k] = ds > 0 ? dth / ds : 0.0;
-    }
-    for (size_t k = 0; k < n; ++k) {
-      const double a = seg[(k + n - 1) % n], b = seg[k];
-      const double worst = std::abs(a) > std::abs(b) ? a : b;
-      if (std::abs(worst) > std::abs(samples[k].kappa)) samples[k].kappa = worst;
-    }
-  }
+  return samples;
+}
 
-  find_closure(samples, waste, cfg, is_hole);
+// A path through the samples turns between neighbours by the heading change of each
+// stretch; a sample is as tight as the tighter of its two stretches, so a followed section
+// never turns tighter than its classification promises.
+void tighten_to_stretches(std::vector<Sample>& samples, double L) {
   const size_t n = samples.size();
+  std::vector<double> seg(n);
+  for (size_t k = 0; k < n; ++k) {
+    const size_t j = (k + 1) % n;
+    const double ds = j == 0 ? L - samples[k].s + samples[0].s : samples[j].s - samples[k].s;
+    const double dth = std::remainder(samples[j].theta_in - samples[k].theta_out, 2.0 * std::numbers::pi);
+    seg[k] = ds > 0 ? dth / ds : 0.0;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const double a = seg[(k + n - 1) % n], b = seg[k];
+    const double worst = std::abs(a) > std::abs(b) ? a : b;
+    if (std::abs(worst) > std::abs(samples[k].kappa)) samples[k].kappa = worst;
+  }
+}
 
-  // Curvature with hysteresis: tight below Rmin, loose above Rmin*(1+band); in between a
-  // sample keeps its predecessor's class, so noise near Rmin makes no slivers.
+// Tight (1) or loose (0) per sample, with hysteresis: tight below Rmin, loose above
+// Rmin * kHysteresis; in between a sample keeps its predecessor's class, so noise near Rmin
+// makes no slivers.
+std::vector<int> tight_classes(const std::vector<Sample>& samples, const PlannerConfig& cfg) {
+  const size_t n = samples.size();
   const double k_tight = 1.0 / cfg.rmin;
   const double k_loose = 1.0 / (cfg.rmin * tuning::kHysteresis);
   std::vector<int> tight(n, -1);
@@ -115,46 +118,78 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
       if (tight[k] < 0) tight[k] = tight[p];
     }
 
-  // Short on-closure runs between inner stretches are noise at a tangency: drop them
-  // (conservative: inner points are never claimed reorientable).
-  auto drop_short_runs = [&](auto is_set, auto clear, double min_len) {
-    for (size_t k = 0; k < n; ++k) {
-      const size_t p = (k + n - 1) % n;
-      if (!is_set(k) || is_set(p)) continue;
-      size_t e = k;
-      size_t count = 1;
-      while (count < n && is_set((e + 1) % n)) { e = (e + 1) % n; ++count; }
-      if (count == n) return;
-      const double len = std::fmod(samples[e].s - samples[k].s + curve.length(), curve.length());
-      if (len < min_len) for (size_t i = 0, q = k; i < count; ++i, q = (q + 1) % n) clear(q);
-    }
-  };
-  drop_short_runs([&](size_t k) { return samples[k].on_closure; },
-                  [&](size_t k) { samples[k].on_closure = false; }, cfg.min_section);
-  // Short loose stretches between tight ones cannot be followed anyway.
-  drop_short_runs([&](size_t k) { return tight[k] == 0; }, [&](size_t k) { tight[k] = 1; },
-                  cfg.min_section);
+  return tight;
+}
 
+// Clears every cyclic run of set samples shorter than min_len (mm along the curve), unless
+// the run is the whole loop.
+template <class IsSet, class Clear>
+void drop_short_runs(const std::vector<Sample>& samples, double loop_length, IsSet is_set, Clear clear, double min_len) {
+  const size_t n = samples.size();
   for (size_t k = 0; k < n; ++k) {
-    const bool on = samples[k].on_closure, t = tight[k] == 1;
-    samples[k].type = on ? (t ? SectionType::C : SectionType::O) : (t ? SectionType::S : SectionType::I);
+    const size_t p = (k + n - 1) % n;
+    if (!is_set(k) || is_set(p)) continue;
+    size_t e = k;
+    size_t count = 1;
+    while (count < n && is_set((e + 1) % n)) {
+      e = (e + 1) % n;
+      ++count;
+    }
+    if (count == n) return;
+    const double len = std::fmod(samples[e].s - samples[k].s + loop_length, loop_length);
+    if (len < min_len)
+      for (size_t i = 0, q = k; i < count; ++i, q = (q + 1) % n) clear(q);
   }
+}
 
-  // Runs of equal type, cyclic.
+// Runs of equal type, cyclic.
+std::vector<LoopSections::Run> group_runs(const std::vector<Sample>& samples) {
+  std::vector<LoopSections::Run> runs;
+  const size_t n = samples.size();
   size_t first_break = n;
   for (size_t k = 0; k < n; ++k)
     if (samples[k].type != samples[(k + n - 1) % n].type) { first_break = k; break; }
   if (first_break == n) {
-    out.runs.push_back({0, n - 1, samples[0].type});
-    return out;
+    runs.push_back({0, n - 1, samples[0].type});
+    return runs;
   }
   for (size_t i = 0; i < n;) {
     const size_t k = (first_break + i) % n;
     size_t len = 1;
     while (len < n && samples[(k + len) % n].type == samples[k].type) ++len;
-    out.runs.push_back({k, (k + len - 1) % n, samples[k].type});
+    runs.push_back({k, (k + len - 1) % n, samples[k].type});
     i += len;
   }
+  return runs;
+}
+
+}  // namespace
+
+LoopSections make_sections(const Curve& curve, const WasteMap& waste, const PlannerConfig& cfg,
+                           bool is_hole) {
+  LoopSections out;
+  const double L = curve.length();
+  const double h = auto_step(cfg, L);
+  const size_t m = std::max<size_t>(tuning::kMinSamples, static_cast<size_t>(std::ceil(L / h)));
+  out.step = L / static_cast<double>(m);
+  out.samples = place_samples(curve, out.step, m);
+  std::vector<Sample>& samples = out.samples;
+  tighten_to_stretches(samples, L);
+  find_closure(samples, waste, cfg, is_hole);
+  std::vector<int> tight = tight_classes(samples, cfg);
+  // Short on-closure runs between inner stretches are noise at a tangency: drop them
+  // (conservative: inner points are never claimed reorientable).
+  drop_short_runs(samples, L, [&](size_t k) { return samples[k].on_closure; },
+                  [&](size_t k) { samples[k].on_closure = false; }, cfg.min_section);
+  // Short loose stretches between tight ones cannot be followed anyway.
+  drop_short_runs(samples, L, [&](size_t k) { return tight[k] == 0; }, [&](size_t k) { tight[k] = 1; },
+                  cfg.min_section);
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const bool on = samples[k].on_closure, t = tight[k] == 1;
+    samples[k].type = on ? (t ? SectionType::C : SectionType::O) : (t ? SectionType::S : SectionType::I);
+  }
+  out.runs = group_runs(samples);
+  if constexpr (kInvariantsOn) validate_sections(out, L, cfg.rmin);
   return out;
 }
 

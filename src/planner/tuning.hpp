@@ -8,6 +8,17 @@
 
 namespace kerf::planner::tuning {
 
+// Samples (sections.cpp): the automatic step is Rmin / kStepsPerRmin, so a followed arc of
+// radius Rmin turns at most 1/50 rad between samples (chords stay within 0.0032 Rmin of it),
+// but at least kMinSamplesPerLoop per loop and between kMinStepMm and kMaxStepMm; never
+// fewer than kMinSamples samples. Pinned by: Sections.SameSectionsWhateverTheFlatteningDensity
+// and the Samples golden summaries (section counts).
+inline constexpr double kStepsPerRmin = 50.0;
+inline constexpr double kMinSamplesPerLoop = 64.0;
+inline constexpr double kMinStepMm = 0.2;
+inline constexpr double kMaxStepMm = 10.0;
+inline constexpr size_t kMinSamples = 8;
+
 // Hysteresis band on Rmin: a curvature between 1/Rmin and 1/(1.02 Rmin) keeps its
 // neighbour's class, so a circle drawn at Rmin does not flicker between S and I, and a
 // pass only counts where the curve is clearly tighter than the blade.
