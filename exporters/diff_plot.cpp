@@ -250,10 +250,16 @@ void header(cairo_t* cr, const DiffPlotInput& in) {
   text(cr, kMargin, 30.0, "kerf diff", kBlack);
   font(cr, kSubtitleText);
   const std::string kind = in.source.log_kind == diff::LogKind::Run ? "kerf-run log" : "kerf-sim truth log";
-  text(cr, kMargin, 44.0,
-       base_name(in.source.log_file) + " (" + kind + ") against the plan " + base_name(in.source.plan_file), kGrey);
+  const double subtitle_end =
+      kMargin + text(cr, kMargin, 44.0,
+                     base_name(in.source.log_file) + " (" + kind + ") against the plan " + base_name(in.source.plan_file),
+                     kGrey);
   font(cr, kMarkText);
-  text(cr, kMap.x + kMap.w, 44.0, "grey: planned path    colour: logged path", kGrey, Align::Right);
+  const std::string legend = "grey: planned path    colour: logged path";
+  // Beside the subtitle when both fit, else on the title's line (long file names).
+  constexpr double kGap = 12.0;  // pt
+  const bool fits = subtitle_end + kGap <= kMap.x + kMap.w - text_width(cr, legend);
+  text(cr, kMap.x + kMap.w, fits ? 44.0 : 30.0, legend, kGrey, Align::Right);
 }
 
 std::string figures_line(const diff::ErrorFigures& f, double k, const char* number, const char* unit) {
