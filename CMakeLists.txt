@@ -31,6 +31,7 @@ add_subdirectory(src/executor)
 add_subdirectory(src/sim)
 add_subdirectory(src/diff)
 add_subdirectory(src/view)
+add_subdirectory(src/pipeline)
 add_subdirectory(src/cli)
 
 if(KERF_BUILD_TESTS)

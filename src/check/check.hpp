@@ -1,6 +1,7 @@
 // kerf check: the independent verifier of a trajectory against its drawing (docs/design.md, Contracts).
-// It uses only formats/ and geometry/, never the planner or the timing code, so that a
-// planner bug cannot hide itself. See docs/check.md for what each check does and why.
+// It uses only formats/ and geometry's value types (points, loops), never the planner, the
+// timing code or geometry/offset (it finds the kerf line itself), so that a planner bug cannot
+// hide itself. See docs/check.md for what each check does and why.
 #pragma once
 
 #include <array>
@@ -92,8 +93,6 @@ struct CheckOptions {
   std::optional<double> wheel_base;  // mm (wheel speeds need both of these)
   std::optional<double> wheel_max;   // mm/s
   Tolerances tol;
-  // Chord tolerance for the round corners of the kerf offset (geometry/offset.hpp).
-  double chord_tol = 0.01;
   // Violations of one kind on consecutive rows merge into one; this many are kept per kind
   // (the counts stay exact).
   size_t max_per_kind = 1000;
@@ -146,10 +145,10 @@ struct CheckReport {
   bool ok() const;
 };
 
-// Runs every check. `target` is the drawing as read (the kerf offset is applied here),
-// `unreachable` the stretches the plan reports (excluded from coverage only). Throws
-// std::invalid_argument for unusable parameters (Rmin <= 0, ...) and geometry::GeometryError
-// when the kerf offset of the target is impossible.
+// Runs every check. `target` is the drawing as read: the checker offsets it by half the kerf
+// itself (kerf_line.hpp), never with the planner's geometry/offset. `unreachable` are the
+// stretches the plan reports (excluded from coverage only). Throws std::invalid_argument for
+// unusable parameters (Rmin <= 0, ...).
 CheckReport check_trajectory(const formats::Trajectory& trajectory, const geometry::Outline& target,
                              const std::vector<geometry::Polyline>& unreachable, const CheckOptions& options);
 

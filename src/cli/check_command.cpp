@@ -144,11 +144,11 @@ Json report_json(const CheckArgs& a, const check::CheckReport& r, const std::opt
           {"violations", violations}};
 }
 
-int run_check(const CheckArgs& a) {
+ExitStatus run_check(const CheckArgs& a) {
   auto fail = [&](const std::string& message) {
     std::cerr << "kerf check: " << message << "\n";
     if (a.json) std::cout << Json{{"ok", false}, {"error", message}}.dump(2) << "\n";
-    return 1;
+    return ExitStatus::Failed;
   };
   try {
     const formats::Trajectory tr = formats::read_trajectory(a.trajectory);
@@ -179,13 +179,12 @@ int run_check(const CheckArgs& a) {
     check::CheckOptions opt;
     opt.rmin = a.rmin;
     opt.kerf = a.kerf;
-    opt.chord_tol = a.reader.chord_tol;
     const check::CheckReport r = check::check_trajectory(tr, drawing.outline, unreachable, opt);
     if (a.json)
       std::cout << report_json(a, r, plan).dump(2) << "\n";
     else
       print_text(a, r, plan_note);
-    return r.ok() ? 0 : 1;
+    return r.ok() ? ExitStatus::Ok : ExitStatus::Failed;
   } catch (const formats::InputError& e) {
     return fail(e.what());
   } catch (const geometry::GeometryError& e) {
@@ -197,7 +196,7 @@ int run_check(const CheckArgs& a) {
 
 }  // namespace
 
-void add_check_command(CLI::App& app, int& status) {
+void add_check_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<CheckArgs>();
   auto* cmd = app.add_subcommand("check", "Verify a trajectory against its drawing (exit 0 all checks hold, 1 not)");
   cmd->add_option("trajectory", args->trajectory, "The trajectory, S.traj.csv")->required();

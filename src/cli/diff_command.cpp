@@ -43,7 +43,7 @@ void check_program(const DiffArgs& a, const diff::Log& log) {
               << sha.substr(0, 12) << "...)\n";
 }
 
-int run_diff(const DiffArgs& a) {
+ExitStatus run_diff(const DiffArgs& a) {
   const formats::Trajectory trajectory = formats::read_trajectory(a.plan);
   const diff::PlanPath plan(trajectory, a.plan);
   const diff::Log log = diff::read_log(a.log);
@@ -54,7 +54,7 @@ int run_diff(const DiffArgs& a) {
   const diff::DiffResult result = diff::diff(plan, log, options);
   if (result.matches.empty()) {
     std::cerr << "kerf diff: " << a.log << ": no row with a pose: nothing to compare\n";
-    return 1;
+    return ExitStatus::Failed;
   }
   const diff::DiffSource source = diff::source_of(plan, a.plan, log);
   std::optional<diff::ErrorLimit> limit;
@@ -62,12 +62,12 @@ int run_diff(const DiffArgs& a) {
   if (!a.output.empty()) exporters::write_diff_plot(a.output, {plan, log, result, source});
   std::cout << (a.json ? diff::diff_json(source, result, limit) : diff::diff_text(source, result, limit));
   if (!a.output.empty() && !a.json) std::cout << "  plot -> " << a.output << "\n";
-  return limit && limit->exceeded ? 1 : 0;
+  return limit && limit->exceeded ? ExitStatus::Failed : ExitStatus::Ok;
 }
 
 }  // namespace
 
-void add_diff_command(CLI::App& app, int& status) {
+void add_diff_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<DiffArgs>();
   auto* cmd = app.add_subcommand("diff", "Compare a run's log with its plan: error figures and plots");
   cmd->add_option("plan", args->plan, "The planned trajectory S.traj.csv")->required()->check(CLI::ExistingFile);
@@ -90,7 +90,7 @@ void add_diff_command(CLI::App& app, int& status) {
       status = run_diff(*args);
     } catch (const std::exception& e) {
       std::cerr << "kerf diff: " << e.what() << "\n";
-      status = 1;
+      status = ExitStatus::Failed;
     }
   });
 }

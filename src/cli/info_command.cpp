@@ -51,7 +51,7 @@ void print_text(const formats::Drawing& d) {
 
 }  // namespace
 
-void add_info_command(CLI::App& app, int& status) {
+void add_info_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<InfoArgs>();
   auto* cmd = app.add_subcommand("info", "Report the loops, parts and holes kerf reads from drawings");
   cmd->add_option("files", args->files, "Drawings: .dxf, .svg, or meshes (.stl .obj .ply .3mf ...)")
@@ -60,7 +60,7 @@ void add_info_command(CLI::App& app, int& status) {
   add_reader_options(*cmd, args->reader);
   cmd->callback([args, &status] {
     nlohmann::json files = nlohmann::json::array();
-    status = 0;
+    status = ExitStatus::Ok;
     for (const std::string& f : args->files) {
       try {
         const formats::Drawing d = formats::read_drawing(f, to_read_options(args->reader));
@@ -75,7 +75,7 @@ void add_info_command(CLI::App& app, int& status) {
         }
       } catch (const formats::InputError& e) {
         std::cerr << "kerf info: " << e.what() << "\n";
-        status = 1;
+        status = ExitStatus::Failed;
       }
     }
     if (args->json) std::cout << nlohmann::json{{"files", files}}.dump(2) << "\n";

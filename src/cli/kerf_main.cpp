@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
                "kerf"};
   app.set_version_flag("--version", std::string("kerf ") + KERF_VERSION);
   app.require_subcommand(1);
-  int status = 0;
+  kerf::cli::ExitStatus status = kerf::cli::ExitStatus::Ok;
   kerf::cli::add_plan_command(app, status);
   kerf::cli::add_info_command(app, status);
   kerf::cli::add_check_command(app, status);
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;  // usage errors are status 2 (docs/design.md, Contracts)
+    return code(rc == 0 ? kerf::cli::ExitStatus::Ok : kerf::cli::ExitStatus::Usage);
   }
-  return status;
+  return code(status);
 }

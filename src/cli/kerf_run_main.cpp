@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli/exit_status.hpp"
 #include "executor/run_program.hpp"
 
 namespace {
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
     if (!start.empty() && !parse_triple(start, o.sim_start)) throw CLI::ValidationError("--sim-start", "expected DX,DY,DTHETA");
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    return code(rc == 0 ? kerf::cli::ExitStatus::Ok : kerf::cli::ExitStatus::Usage);
   }
   install_handlers();
   return kerf::executor::run_program(o, g_signal);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 
+#include "cli/exit_status.hpp"
 #include "formats/input_error.hpp"
 #include "sim/cli_values.hpp"
 #include "sim/faults.hpp"
@@ -14,8 +15,8 @@
 
 namespace {
 
-constexpr int kUsage = 2;  // bad usage (docs/executor.md)
-constexpr int kFailed = 1;
+constexpr int kUsage = code(kerf::cli::ExitStatus::Usage);  // docs/sim.md
+constexpr int kFailed = code(kerf::cli::ExitStatus::Failed);
 
 std::uint64_t fresh_seed() {
   std::random_device rd;
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       throw kerf::sim::UsageError("--time-scale must be a number > 0");
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : kUsage;
+    return rc == 0 ? code(kerf::cli::ExitStatus::Ok) : kUsage;
   } catch (const std::invalid_argument& e) {  // FaultSpecError, UsageError
     std::cerr << "kerf-sim: " << e.what() << "\n";
     return kUsage;
@@ -75,5 +76,5 @@ int main(int argc, char** argv) {
     std::cerr << "kerf-sim: " << e.what() << "\n";
     return kFailed;
   }
-  return 0;
+  return code(kerf::cli::ExitStatus::Ok);
 }

@@ -1,4 +1,5 @@
-// `kerf plan INPUT... -o OUTDIR`: drawings to cut programs (docs/design.md, Contracts).
+// `kerf plan INPUT... -o OUTDIR`: the command line of the pipeline (src/pipeline): options to
+// settings, inputs planned in parallel, one summary each (cli/plan_summary.hpp), the exit status.
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,22 +9,15 @@
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/plan_summary.hpp"
 #include "cli/read_options.hpp"
-#include "exporters/gcode.hpp"
-#include "exporters/plan_json.hpp"
-#include "exporters/report.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/digest.hpp"
+#include "formats/input_error.hpp"
 #include "formats/profile.hpp"
-#include "formats/readers.hpp"
-#include "formats/trajectory.hpp"
-#include "view/view.hpp"
-#include "planner/section_planner.hpp"
-#include "timing/timing.hpp"
+#include "pipeline/pipeline.hpp"
 
 namespace kerf::cli {
 namespace {
@@ -39,131 +33,45 @@ struct PlanArgs {
   std::optional<double> tooth_pitch;
   double dt = 0.05;
   std::string formats = "traj,gcode,json,svg,pdf";
-  std::vector<exporters::ReportFormat> reports;  // parsed from `formats`
-  bool traj = true, gcode = true, json = true, html = false;
   int jobs = 1;
   bool quiet = false;
   ReaderArgs reader;
 };
 
 struct Outcome {
-  int status = 0;  // 0 complete, 3 incomplete, 1 error
+  ExitStatus status = ExitStatus::Ok;  // Ok, Incomplete or Failed
   std::string message;
 };
 
-std::string fmt(const char* f, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, a);
-  return buf;
+// The command line's choices on top of the tool's and robot's settings.
+pipeline::Settings settings_of(const PlanArgs& args, const formats::ToolProfile& tool,
+                               const formats::RobotProfile& robot) {
+  pipeline::Settings s = pipeline::settings_for(tool, robot);
+  s.read = to_read_options(args.reader);
+  s.planner.pilot_holes = args.pilot_holes == "auto" ? planner::PilotHoles::Auto : planner::PilotHoles::Report;
+  s.planner.pilot_hole_radius = args.pilot_hole_radius;
+  if (args.tooth_pitch) s.planner.tooth_pitch = *args.tooth_pitch;
+  s.timing.dt = args.dt;
+  return s;
 }
 
-Outcome plan_one(const std::string& input, const PlanArgs& args, const formats::ToolProfile& tool,
-                 const formats::RobotProfile& robot) {
+// Everything is computed before the first file is written; each file is written whole under
+// a temporary name and renamed.
+Outcome plan_one(const std::string& input, const std::string& outdir, const pipeline::Settings& settings,
+                 const pipeline::Outputs& outputs) {
   namespace fs = std::filesystem;
   try {
-    const formats::Drawing drawing = formats::read_drawing(input, to_read_options(args.reader));
-    planner::PlannerConfig cfg;
-    cfg.rmin = tool.rmin;
-    cfg.kerf = tool.kerf;
-    cfg.blade_can_lift = tool.can_lift;
-    cfg.pilot_holes = args.pilot_holes == "auto" ? planner::PilotHoles::Auto : planner::PilotHoles::Report;
-    cfg.pilot_hole_radius = args.pilot_hole_radius;
-    if (args.tooth_pitch) cfg.tooth_pitch = *args.tooth_pitch;
-    const planner::Plan plan = planner::SectionPlanner(cfg).solve(drawing.outline);
-
-    formats::TrajectoryMeta meta;
-    meta.source = fs::path(input).filename().string();
-    meta.source_sha256 = formats::sha256_of_file(input);
-    meta.kerf_version = KERF_VERSION;
-    meta.tool = tool.name;
-    meta.robot = robot.name;
-    timing::TimingConfig tcfg = timing::timing_config(tool, robot);
-    tcfg.dt = args.dt;
-    const formats::Trajectory traj = timing::time_plan(plan, tcfg, meta);
-
-    exporters::PlanSource src;
-    src.file = input;
-    src.sha256 = *meta.source_sha256;
-    src.units = drawing.units;
-    src.tool = tool.name;
-    src.feed = tool.feed;
-    src.duration = timing::duration(traj);
-    src.chord_tol = args.reader.chord_tol;
-    const std::string json = exporters::plan_json(plan, src);
-    std::string gcode;
-    if (args.gcode) {
-      exporters::GcodeOptions gopt;
-      gopt.drills = tool.drills;
-      gopt.can_lift = tool.can_lift;
-      gopt.tool = tool.name;
-      gopt.robot = robot.name;
-      gcode = exporters::gcode_program(plan, traj, gopt);
-    }
-
-    const std::string stem = (fs::path(args.outdir) / fs::path(input).stem()).string();
-    std::string html;  // the viewer, from the same plan.json text the file gets
-    if (args.html) html = view::render_view(view::make_view_input(view::parse_view_plan(json, stem + ".plan.json"), traj, std::nullopt));
-    // Everything is computed before the first file is written; each file is written whole
-    // under a temporary name and renamed.
-    if (args.traj) formats::write_trajectory(stem + ".traj.csv", traj);
-    if (args.gcode) formats::write_file_atomically(stem + ".gcode", gcode);
-    if (args.json) formats::write_file_atomically(stem + ".plan.json", json);
-    if (!args.reports.empty()) exporters::write_reports(exporters::report_input(plan, traj, src), stem, args.reports);
-    if (args.html) formats::write_file_atomically(stem + ".html", html);
-    std::string written;
-    for (const char* part : {"traj.csv", "gcode", "plan.json", "svg", "pdf", "png", "html"}) {
-      const std::string p(part);
-      const bool on = (p == "traj.csv" && args.traj) || (p == "gcode" && args.gcode) ||
-                      (p == "plan.json" && args.json) || (p == "html" && args.html) ||
-                      std::any_of(args.reports.begin(), args.reports.end(),
-                                  [&](exporters::ReportFormat f) { return p == exporters::extension(f); });
-      if (on) written += (written.empty() ? "" : ",") + p;
-    }
-
-    int counts[4] = {0, 0, 0, 0};
-    for (const auto& s : plan.sections) ++counts[static_cast<int>(s.type)];
-    std::ostringstream m;
-    m << input << ": " << (plan.status == planner::PlanStatus::Complete ? "complete" : "INCOMPLETE") << ", "
-      << plan.sections.size() << " sections (O " << counts[0] << ", C " << counts[1] << ", I " << counts[2]
-      << ", S " << counts[3] << "), cut " << fmt("%.3f", plan.cutting_length() / 1000) << " m, reversed "
-      << fmt("%.3f", plan.reversing_length() / 1000) << " m, links " << fmt("%.3f", plan.link_length() / 1000)
-      << " m, total " << fmt("%.3f", plan.total_length() / 1000) << " m, " << fmt("%.1f", src.duration)
-      << " s at " << fmt("%.1f", tool.feed) << " mm/s -> " << stem << ".{" << written << "}";
-    // The first few stretches here; every one, with its points and remedy, in S.plan.json.
-    constexpr size_t kShown = 5;
-    double unreachable_mm = 0;
-    for (const auto& u : plan.unreachable) unreachable_mm += u.length;
-    if (!plan.unreachable.empty())
-      m << "\n  " << plan.unreachable.size() << " unreachable stretch" << (plan.unreachable.size() == 1 ? "" : "es")
-        << ", " << fmt("%.1f", unreachable_mm) << " mm in all";
-    for (size_t ui = 0; ui < std::min(kShown, plan.unreachable.size()); ++ui) {
-      const auto& u = plan.unreachable[ui];
-      m << "\n  unreachable: loop " << u.loop << " s " << fmt("%.1f", u.s0) << ".." << fmt("%.1f", u.s1)
-        << " mm (" << fmt("%.1f", u.length) << " mm) near (" << fmt("%.1f", u.points.front().x) << ", "
-        << fmt("%.1f", u.points.front().y) << "): " << u.reason;
-      if (u.pilot_hole) m << "; pilot hole at (" << fmt("%.1f", u.pilot_hole->x) << ", " << fmt("%.1f", u.pilot_hole->y) << ")";
-    }
-    if (plan.unreachable.size() > kShown)
-      m << "\n  ... and " << plan.unreachable.size() - kShown << " more in " << stem << ".plan.json";
-    const auto drilled = std::count_if(plan.pilot_holes.begin(), plan.pilot_holes.end(),
-                                       [](const planner::PilotHole& h) { return h.used; });
-    if (drilled > 0)
-      m << "\n  " << drilled << " pilot hole" << (drilled == 1 ? "" : "s") << " drilled (radius "
-        << fmt("%.1f", plan.config.pilot_hole_radius) << " mm), listed in " << stem << ".plan.json";
-    if (args.pilot_holes == "auto" && !plan.unreachable.empty())
-      m << "\n  warning: no pilot hole cuts what is left: it bends round the waste tighter than Rmin "
-           "(a smaller Rmin or a drill can)";
-    for (const auto& w : drawing.warnings) m << "\n  warning: " << w;
-    for (const auto& w : plan.warnings) m << "\n  warning: " << w;
-    return {plan.status == planner::PlanStatus::Complete ? 0 : 3, m.str()};
+    const pipeline::Result result = pipeline::run(input, settings, outputs);
+    const std::string stem = (fs::path(outdir) / fs::path(input).stem()).string();
+    pipeline::write_outputs(result, stem, outputs);
+    const bool complete = result.plan.status == planner::PlanStatus::Complete;
+    return {complete ? ExitStatus::Ok : ExitStatus::Incomplete, plan_summary(input, stem, result, settings, outputs)};
   } catch (const formats::InputError& e) {
-    return {1, std::string("error: ") + e.what()};
+    return {ExitStatus::Failed, std::string("error: ") + e.what()};
   } catch (const formats::WriteError& e) {
-    return {1, std::string("error: ") + e.what()};
-  } catch (const geometry::GeometryError& e) {
-    return {1, "error: " + input + ": " + e.what()};
-  } catch (const std::exception& e) {
-    return {1, "error: " + input + ": " + e.what()};
+    return {ExitStatus::Failed, std::string("error: ") + e.what()};
+  } catch (const std::exception& e) {  // geometry::GeometryError and the rest: the input names it
+    return {ExitStatus::Failed, "error: " + input + ": " + e.what()};
   }
 }
 
@@ -181,9 +89,87 @@ formats::ToolProfile resolve_tool(const PlanArgs& args) {
   return tool;
 }
 
+// Two inputs with one stem would write the same files: say so, or "" when all differ.
+std::string stem_clash(const std::vector<std::string>& inputs) {
+  std::map<std::string, std::string> stems;
+  for (const std::string& in : inputs) {
+    const std::string stem = std::filesystem::path(in).stem().string();
+    auto [it, fresh] = stems.emplace(stem, in);
+    if (!fresh) return it->second + " and " + in + " would both write " + stem + ".*: plan them into separate folders";
+  }
+  return "";
+}
+
+// Plans every input on `jobs` threads, with a progress line on a terminal.
+std::vector<Outcome> plan_all(const PlanArgs& args, const pipeline::Settings& settings,
+                              const pipeline::Outputs& outputs) {
+  const size_t n = args.inputs.size();
+  std::vector<Outcome> results(n);
+  std::atomic<size_t> next{0}, finished{0};
+  std::mutex progress;
+  const bool tty = ::isatty(STDERR_FILENO) && n > 1;
+  auto worker = [&] {
+    for (size_t i = next++; i < n; i = next++) {
+      results[i] = plan_one(args.inputs[i], args.outdir, settings, outputs);
+      const size_t f = ++finished;
+      if (tty) {
+        std::lock_guard<std::mutex> lock(progress);
+        std::fprintf(stderr, "\r[%zu/%zu] %s\033[K", f, n, args.inputs[i].c_str());
+      }
+    }
+  };
+  const size_t threads = std::min<size_t>(static_cast<size_t>(args.jobs), n);
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (tty) std::fprintf(stderr, "\r\033[K");
+  return results;
+}
+
+ExitStatus run_plan(const PlanArgs& args) {
+  pipeline::Outputs outputs;
+  try {
+    outputs = pipeline::parse_outputs(args.formats);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "kerf plan: --formats: " << e.what() << "\n";
+    return ExitStatus::Usage;
+  }
+  formats::ToolProfile tool;
+  formats::RobotProfile robot;
+  try {
+    tool = resolve_tool(args);
+    robot = args.robot_file.empty() ? formats::default_robot_profile() : formats::read_robot_profile(args.robot_file);
+  } catch (const formats::InputError& e) {
+    std::cerr << "kerf plan: " << e.what() << "\n";
+    return ExitStatus::Failed;
+  }
+  if (const std::string clash = stem_clash(args.inputs); !clash.empty()) {
+    std::cerr << "kerf plan: " << clash << "\n";
+    return ExitStatus::Usage;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args.outdir, ec);
+  if (ec) {
+    std::cerr << "kerf plan: cannot create " << args.outdir << ": " << ec.message() << "\n";
+    return ExitStatus::Failed;
+  }
+  if (!args.quiet)
+    std::cout << "tool " << tool.name << ": Rmin " << tool.rmin << " mm, feed " << tool.feed << " mm/s, kerf "
+              << tool.kerf << " mm" << (args.tool_file.empty() ? " (built-in default profile)" : "") << "; robot "
+              << robot.name << (args.robot_file.empty() ? " (built-in default)" : "") << "\n";
+  ExitStatus worst = ExitStatus::Ok;
+  for (const Outcome& r : plan_all(args, settings_of(args, tool, robot), outputs)) {
+    if (r.status == ExitStatus::Failed) std::cerr << "kerf plan: " << r.message << "\n";
+    else if (!args.quiet || r.status != ExitStatus::Ok) std::cout << r.message << "\n";
+    worst = worse(worst, r.status);
+  }
+  return worst;
+}
+
 }  // namespace
 
-void add_plan_command(CLI::App& app, int& status) {
+void add_plan_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<PlanArgs>();
   auto* cmd = app.add_subcommand("plan", "Plan cuts: drawings to trajectories and plan summaries");
   cmd->add_option("inputs", args->inputs, "Drawings: .dxf, .svg, or meshes")->required();
@@ -217,89 +203,7 @@ void add_plan_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print only errors and incomplete plans");
   add_reader_options(*cmd, args->reader);
-  cmd->callback([args, &status] {
-    formats::ToolProfile tool;
-    try {
-      std::string reports;
-      args->traj = args->gcode = args->json = args->html = false;
-      std::stringstream list(args->formats);
-      for (std::string item; std::getline(list, item, ',');) {
-        if (item == "traj") args->traj = true;
-        else if (item == "gcode") args->gcode = true;
-        else if (item == "json") args->json = true;
-        else if (item == "html") args->html = true;
-        else reports += (reports.empty() ? "" : ",") + item;
-      }
-      args->reports = reports.empty() ? std::vector<exporters::ReportFormat>{}
-                                      : exporters::parse_report_formats(reports);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "kerf plan: --formats: " << e.what() << "\n";
-      status = 2;
-      return;
-    }
-    formats::RobotProfile robot;
-    try {
-      tool = resolve_tool(*args);
-      robot = args->robot_file.empty() ? formats::default_robot_profile()
-                                       : formats::read_robot_profile(args->robot_file);
-    } catch (const formats::InputError& e) {
-      std::cerr << "kerf plan: " << e.what() << "\n";
-      status = 1;
-      return;
-    }
-    // Two inputs with one stem would write the same files.
-    std::map<std::string, std::string> stems;
-    for (const std::string& in : args->inputs) {
-      const std::string stem = std::filesystem::path(in).stem().string();
-      auto [it, fresh] = stems.emplace(stem, in);
-      if (!fresh) {
-        std::cerr << "kerf plan: " << it->second << " and " << in << " would both write " << stem
-                  << ".*: plan them into separate folders\n";
-        status = 2;
-        return;
-      }
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(args->outdir, ec);
-    if (ec) {
-      std::cerr << "kerf plan: cannot create " << args->outdir << ": " << ec.message() << "\n";
-      status = 1;
-      return;
-    }
-    if (!args->quiet)
-      std::cout << "tool " << tool.name << ": Rmin " << tool.rmin << " mm, feed " << tool.feed << " mm/s, kerf "
-                << tool.kerf << " mm" << (args->tool_file.empty() ? " (built-in default profile)" : "") << "; robot "
-                << robot.name << (args->robot_file.empty() ? " (built-in default)" : "") << "\n";
-    const size_t n = args->inputs.size();
-    std::vector<Outcome> results(n);
-    std::atomic<size_t> next{0}, finished{0};
-    std::mutex progress;
-    const bool tty = ::isatty(STDERR_FILENO) && n > 1;
-    auto worker = [&] {
-      for (size_t i = next++; i < n; i = next++) {
-        results[i] = plan_one(args->inputs[i], *args, tool, robot);
-        const size_t f = ++finished;
-        if (tty) {
-          std::lock_guard<std::mutex> lock(progress);
-          std::fprintf(stderr, "\r[%zu/%zu] %s\033[K", f, n, args->inputs[i].c_str());
-        }
-      }
-    };
-    const size_t threads = std::min<size_t>(static_cast<size_t>(args->jobs), n);
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (tty) std::fprintf(stderr, "\r\033[K");
-    int worst = 0;
-    for (const Outcome& r : results) {
-      if (r.status == 1) std::cerr << "kerf plan: " << r.message << "\n";
-      else if (!args->quiet || r.status != 0) std::cout << r.message << "\n";
-      if (r.status == 1) worst = 1;
-      else if (r.status == 3 && worst == 0) worst = 3;
-    }
-    status = worst;
-  });
+  cmd->callback([args, &status] { status = run_plan(*args); });
 }
 
 }  // namespace kerf::cli

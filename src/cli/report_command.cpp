@@ -44,7 +44,7 @@ void loops_from_drawing(exporters::ReportInput& in, const std::string& plan_path
 
 }  // namespace
 
-void add_report_command(CLI::App& app, int& status) {
+void add_report_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<ReportArgs>();
   auto* cmd = app.add_subcommand("report", "Draw the plan report (SVG, PDF, PNG) from saved plan files");
   cmd->add_option("plans", args->plans, "Plan summaries S.plan.json (S.traj.csv is read from beside each)")
@@ -58,7 +58,7 @@ void add_report_command(CLI::App& app, int& status) {
       formats = exporters::parse_report_formats(args->formats);
     } catch (const std::invalid_argument& e) {
       std::cerr << "kerf report: " << e.what() << "\n";
-      status = 2;
+      status = ExitStatus::Usage;
       return;
     }
     if (!args->outdir.empty()) {
@@ -66,11 +66,11 @@ void add_report_command(CLI::App& app, int& status) {
       std::filesystem::create_directories(args->outdir, ec);
       if (ec) {
         std::cerr << "kerf report: cannot create " << args->outdir << ": " << ec.message() << "\n";
-        status = 1;
+        status = ExitStatus::Failed;
         return;
       }
     }
-    int worst = 0;
+    ExitStatus worst = ExitStatus::Ok;
     for (const std::string& plan : args->plans) {
       try {
         exporters::ReportInput in = exporters::read_report_input(plan);
@@ -84,7 +84,7 @@ void add_report_command(CLI::App& app, int& status) {
         std::cout << "}\n";
       } catch (const std::exception& e) {
         std::cerr << "kerf report: " << e.what() << "\n";
-        worst = 1;
+        worst = ExitStatus::Failed;
       }
     }
     status = worst;

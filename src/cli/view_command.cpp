@@ -26,7 +26,7 @@ std::string html_beside(const std::string& plan_path) {
 
 }  // namespace
 
-void add_view_command(CLI::App& app, int& status) {
+void add_view_command(CLI::App& app, ExitStatus& status) {
   auto args = std::make_shared<ViewArgs>();
   auto* cmd = app.add_subcommand("view", "Write an interactive HTML viewer of a plan (and of a logged run)");
   cmd->add_option("plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)")
@@ -43,10 +43,10 @@ void add_view_command(CLI::App& app, int& status) {
       std::cout << args->plan << (run ? " + " + *run : std::string()) << " -> " << out << " (" << in.rows.size()
                 << " of " << in.trajectory_rows << " trajectory rows drawn)\n";
       for (const std::string& w : in.warnings) std::cout << "  warning: " << w << "\n";
-      status = 0;
+      status = ExitStatus::Ok;
     } catch (const std::exception& e) {
       std::cerr << "kerf view: " << e.what() << "\n";
-      status = 1;
+      status = ExitStatus::Failed;
     }
   });
 }

@@ -10,8 +10,8 @@ endif()
 # Property test: planner output against the independent checker (they share only geometry).
 kerf_test(kerf_planner_property_test SOURCES planner_property_test.cpp DEPS kerf_planner kerf_timing kerf_check)
 
-# Every sample: planned, checked, and compared with its golden summary.
-kerf_test(kerf_samples_test SOURCES samples_test.cpp DEPS kerf_formats kerf_planner kerf_timing kerf_check kerf_geometry_cgal nlohmann_json::nlohmann_json)
+# Every sample: planned as kerf plan plans it (src/pipeline), checked, and compared with its golden summary.
+kerf_test(kerf_samples_test SOURCES samples_test.cpp DEPS kerf_pipeline kerf_formats kerf_planner kerf_check kerf_geometry_cgal nlohmann_json::nlohmann_json)
 
 # Sections: independent of flattening density, and the paper's classes on known shapes.
 kerf_test(kerf_sections_test SOURCES sections_test.cpp DEPS kerf_planner)

@@ -12,10 +12,9 @@
 
 #include "check/check.hpp"
 #include "geometry/cgal/segment_tree.hpp"
-#include "formats/readers.hpp"
+#include "pipeline/pipeline.hpp"
 #include "planner/section_planner.hpp"
 #include "tests/support/tolerances.hpp"
-#include "timing/timing.hpp"
 
 using namespace kerf;
 namespace fs = std::filesystem;
@@ -54,6 +53,20 @@ nlohmann::json summarize(const planner::Plan& plan) {
           {"complete", plan.status == planner::PlanStatus::Complete}};
 }
 
+// The plan kerf plan makes of `file` (src/pipeline: read, plan, time), nothing rendered.
+pipeline::Result planned(const std::string& file, const pipeline::Settings& settings = {}) {
+  return pipeline::run(file, settings, {});
+}
+
+// The independent checker's verdict on it; `excluded` leaves the plan's unreachable stretches
+// out of coverage, as kerf check does with the plan.json beside the trajectory.
+check::CheckReport checked(const pipeline::Result& r, bool excluded) {
+  std::vector<geometry::Polyline> unreachable;
+  if (excluded)
+    for (const auto& u : r.plan.unreachable) unreachable.push_back(u.points);
+  return check::check_trajectory(r.trajectory, r.drawing.outline, unreachable, {});
+}
+
 }  // namespace
 
 TEST(Samples, PlansPassCheckAndMatchGoldenSummaries) {
@@ -64,17 +77,11 @@ TEST(Samples, PlansPassCheckAndMatchGoldenSummaries) {
   ASSERT_GE(cases.size(), 10u);
   for (const SampleCase& c : cases) {
     SCOPED_TRACE(c.file);
-    formats::ReadOptions ro;
-    ro.layers = c.layers;
-    const formats::Drawing d = formats::read_drawing(c.file, ro);
-    const planner::Plan plan = planner::SectionPlanner(planner::PlannerConfig{}).solve(d.outline);
-    formats::TrajectoryMeta meta;
-    meta.source = c.file;
-    meta.kerf_version = "test";
-    const formats::Trajectory traj = timing::time_plan(plan, {}, meta);
-    std::vector<geometry::Polyline> unreachable;
-    for (const auto& u : plan.unreachable) unreachable.push_back(u.points);
-    const check::CheckReport r = check::check_trajectory(traj, d.outline, unreachable, {});
+    pipeline::Settings settings;
+    settings.read.layers = c.layers;
+    const pipeline::Result result = planned(c.file, settings);
+    const planner::Plan& plan = result.plan;
+    const check::CheckReport r = checked(result, true);
     EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
     const nlohmann::json s = summarize(plan);
     now[fs::path(c.file).filename().string()] = s;
@@ -103,9 +110,9 @@ class PaperCardioid : public ::testing::TestWithParam<std::string> {};
 TEST_P(PaperCardioid, CompleteReachesTheCuspAndBeatsTheTravelTarget) {
   constexpr double kTravelTargetMm = 6900.0;
   const geometry::Point tip{300.0, 0.0};  // t = 0 of x = a(2cos t - cos 2t), y = a(2sin t - sin 2t)
-  const formats::Drawing d = formats::read_drawing(GetParam(), {});
   const planner::PlannerConfig cfg{};
-  const planner::Plan plan = planner::SectionPlanner(cfg).solve(d.outline);
+  const pipeline::Result result = planned(GetParam());
+  const planner::Plan& plan = result.plan;
   EXPECT_EQ(plan.status, planner::PlanStatus::Complete);
   EXPECT_TRUE(plan.unreachable.empty());
   EXPECT_LE(plan.total_length(), kTravelTargetMm);
@@ -118,10 +125,7 @@ TEST_P(PaperCardioid, CompleteReachesTheCuspAndBeatsTheTravelTarget) {
       nearest = std::min(nearest, geometry::distance(tip, a + u * ab));
     }
   EXPECT_LE(nearest, cfg.coverage_tol);
-  formats::TrajectoryMeta meta;
-  meta.source = GetParam();
-  meta.kerf_version = "test";
-  const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), d.outline, {}, {});
+  const check::CheckReport r = checked(result, false);
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
 }
 
@@ -132,11 +136,13 @@ INSTANTIATE_TEST_SUITE_P(Samples, PaperCardioid, ::testing::Values("samples/card
 // has no room for a 2*Rmin disc, so only pilot holes reach it. With --pilot-holes auto the
 // plan is complete; every hole clears the part and the blade goes in within the hole.
 TEST(Samples, SquareInSquareCompleteFromPilotHoles) {
-  const formats::Drawing d = formats::read_drawing("samples/square_in_square.svg", {});
-  planner::PlannerConfig cfg;
-  ASSERT_EQ(planner::SectionPlanner(cfg).solve(d.outline).status, planner::PlanStatus::Incomplete);
-  cfg.pilot_holes = planner::PilotHoles::Auto;
-  const planner::Plan plan = planner::SectionPlanner(cfg).solve(d.outline);
+  pipeline::Settings settings;
+  ASSERT_EQ(planned("samples/square_in_square.svg", settings).plan.status, planner::PlanStatus::Incomplete);
+  settings.planner.pilot_holes = planner::PilotHoles::Auto;
+  const pipeline::Result result = planned("samples/square_in_square.svg", settings);
+  const planner::Plan& plan = result.plan;
+  const planner::PlannerConfig& cfg = settings.planner;
+  const formats::Drawing& d = result.drawing;
   EXPECT_EQ(plan.status, planner::PlanStatus::Complete);
   ASSERT_FALSE(plan.pilot_holes.empty());
   std::vector<geometry::cgal::Segment> edges;
@@ -149,9 +155,6 @@ TEST(Samples, SquareInSquareCompleteFromPilotHoles) {
     EXPECT_GE(part_edges.nearest(h.at).distance, cfg.pilot_hole_radius - test::kPilotHoleClearanceMm);
     EXPECT_LE(geometry::distance(h.at, h.blade), cfg.pilot_hole_radius + test::kPilotHoleClearanceMm);
   }
-  formats::TrajectoryMeta meta;
-  meta.source = "samples/square_in_square.svg";
-  meta.kerf_version = "test";
-  const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), d.outline, {}, {});
+  const check::CheckReport r = checked(result, false);
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
 }
