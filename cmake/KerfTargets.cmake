@@ -44,6 +44,14 @@ function(kerf_test name)
     KERF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     KERF_BINARY_DIR="${PROJECT_BINARY_DIR}")
   kerf_apply_flags(${name})
+  # The planner's, the geometry's and the checker's tests carry the label "invariants": CI's
+  # Debug leg (scripts/test) builds target kerf_invariant_tests and runs them with the
+  # invariant checks on.
+  set(properties "")
+  if(CMAKE_CURRENT_SOURCE_DIR MATCHES "/tests/(planner|geometry|check)$")
+    set(properties PROPERTIES LABELS invariants)
+    add_dependencies(kerf_invariant_tests ${name})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60)
+                       DISCOVERY_TIMEOUT 60 ${properties})
 endfunction()

@@ -18,7 +18,8 @@ kerf_library(kerf_exporter_cairo
 
 # The plan report (docs/report.md): SVG, PDF and PNG drawn once with Cairo.
 kerf_library(kerf_exporter_report
-  SOURCES report.cpp report_input.cpp report_draw.cpp
+  SOURCES report.cpp report_input.cpp report_draw.cpp report_style.cpp report_page.cpp report_cairo.cpp report_ink.cpp
+          report_map.cpp report_labels.cpp report_insets.cpp report_title.cpp report_legend.cpp report_tables.cpp
   PUBLIC_DEPS kerf_exporters kerf_planner kerf_format_trajectory
   PRIVATE_DEPS kerf_exporter_cairo kerf_plan_json_read kerf_format_atomic)
 

@@ -1,3 +1,6 @@
+# What CI's Debug leg builds: every test labelled "invariants" (cmake/KerfTargets.cmake).
+add_custom_target(kerf_invariant_tests)
+
 add_subdirectory(geometry)
 add_subdirectory(formats)
 add_subdirectory(planner)

@@ -1,0 +1,138 @@
+// Drawing primitives in page units (report_cairo.hpp).
+#include "exporters/report_cairo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kerf::exporters::detail {
+
+Polyline to_page(const Polyline& pts, const Xform& t, bool closed) {
+  Polyline out;
+  out.reserve(pts.size() + 1);
+  for (const Point& p : pts) {
+    const Point q = t(p);
+    if (out.empty() || geometry::distance(q, out.back()) >= kMinStep) out.push_back(q);
+  }
+  if (!pts.empty()) {
+    const Point last = t(closed ? pts.front() : pts.back());
+    if (out.size() < 2 || out.back() != last) out.push_back(last);
+  }
+  return out;
+}
+
+void trace(cairo_t* cr, const Polyline& page) {
+  if (page.empty()) return;
+  cairo_move_to(cr, page[0].x, page[0].y);
+  for (size_t i = 1; i < page.size(); ++i) cairo_line_to(cr, page[i].x, page[i].y);
+}
+
+double page_length(const Polyline& page) {
+  double len = 0.0;
+  for (size_t i = 1; i < page.size(); ++i) len += geometry::distance(page[i - 1], page[i]);
+  return len;
+}
+
+void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, cx, cy, r, 0.0, 2 * M_PI);
+  colour(cr, kWhite);
+  cairo_fill_preserve(cr);
+  colour(cr, ring);
+  cairo_set_line_width(cr, 1.3);
+  cairo_stroke(cr);
+}
+
+void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
+  if (page.size() < 2) return;
+  trace(cr, page);
+  colour(cr, c, alpha);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_cap(cr, cap);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+}
+
+void dashes(cairo_t* cr, double on, double off) {
+  const double d[2] = {on, off};
+  cairo_set_dash(cr, d, 2, 0.0);
+}
+void no_dashes(cairo_t* cr) { cairo_set_dash(cr, nullptr, 0, 0.0); }
+
+Polyline offset(const Polyline& page, double d) {
+  Polyline out;
+  const size_t n = page.size();
+  for (size_t i = 0; i < n; ++i) {
+    Point u{0.0, 0.0};
+    if (i > 0) u = u + (page[i] - page[i - 1]) * (1.0 / std::max(1e-9, geometry::distance(page[i], page[i - 1])));
+    if (i + 1 < n) u = u + (page[i + 1] - page[i]) * (1.0 / std::max(1e-9, geometry::distance(page[i + 1], page[i])));
+    const double len = geometry::norm(u);
+    if (len < 1e-9) {
+      out.push_back(page[i]);
+      continue;
+    }
+    u = u * (1.0 / len);
+    out.push_back(page[i] + Point{u.y, -u.x} * d);
+  }
+  return out;
+}
+
+void arrowhead(cairo_t* cr, Point tip_at, Point u, double size, Rgb c) {
+  const Point n{-u.y, u.x};
+  const Point tip = tip_at + u * (0.5 * size);
+  const Point back = tip_at - u * (0.5 * size);
+  cairo_move_to(cr, tip.x, tip.y);
+  cairo_line_to(cr, back.x + n.x * 0.45 * size, back.y + n.y * 0.45 * size);
+  cairo_line_to(cr, back.x - n.x * 0.45 * size, back.y - n.y * 0.45 * size);
+  cairo_close_path(cr);
+  colour(cr, c);
+  cairo_fill(cr);
+}
+
+void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len) {
+  const double len = page_length(page);
+  if (len < min_len) return;
+  const int count = std::max(1, static_cast<int>(std::floor(len / spacing)));
+  const double step = len / count;
+  double target = 0.5 * step, acc = 0.0;
+  for (size_t i = 1; i < page.size() && target < len; ++i) {
+    const double d = geometry::distance(page[i - 1], page[i]);
+    while (d > 0.0 && acc + d >= target && target < len) {
+      const Point u = (page[i] - page[i - 1]) * (1.0 / d);
+      arrowhead(cr, page[i - 1] + u * (target - acc), u, size, c);
+      target += step;
+    }
+    acc += d;
+  }
+}
+
+void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width) {
+  cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+  colour(cr, c);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+}
+
+std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto flush_word = [&] {
+    if (word.empty()) return;
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(cr, candidate) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+    word.clear();
+  };
+  for (char ch : s) {
+    if (ch == ' ') flush_word();
+    else word += ch;
+  }
+  flush_word();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace kerf::exporters::detail

@@ -1,0 +1,42 @@
+// Internal to kerf_exporter_report: drawing primitives in page units on a Cairo context:
+// polylines mapped to the page, strokes, dashes, arrowheads, the ringed disc of marks, and
+// text set in the report's look (exporters/cairo_text.hpp, shared with the diff plot).
+#pragma once
+
+#include <cairo.h>
+
+#include <string>
+#include <vector>
+
+#include "exporters/cairo_text.hpp"
+#include "exporters/report_page.hpp"
+
+namespace kerf::exporters::detail {
+
+using typeset::Align;  // exporters/cairo_text.hpp: the diff plot sets type the same way
+using typeset::colour;
+using typeset::font;
+using typeset::label;
+using typeset::text;
+using typeset::text_width;
+
+// Drawing points to the page, dropping points closer than kMinStep; `closed` ends at the first.
+Polyline to_page(const Polyline& pts, const Xform& t, bool closed);
+void trace(cairo_t* cr, const Polyline& page);  // a path through the points
+double page_length(const Polyline& page);
+// A white disc with a coloured ring: the start mark and the order numbers.
+void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring);
+void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha = 1.0,
+                 cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
+void dashes(cairo_t* cr, double on, double off);
+void no_dashes(cairo_t* cr);
+// A copy of a page polyline moved sideways by d (left of travel, y down).
+Polyline offset(const Polyline& page, double d);
+void arrowhead(cairo_t* cr, Point tip_at, Point u, double size, Rgb c);
+// Arrowheads along a page polyline: every `spacing` pt, and one in the middle of a short run.
+void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len);
+void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width);
+// Splits s into lines no wider than `width` at the current font.
+std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width);
+
+}  // namespace kerf::exporters::detail

@@ -1,0 +1,160 @@
+// The curve, the sections, the links and the blade's path on one view (report_map.hpp).
+#include "exporters/report_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kerf::exporters::detail {
+
+Point page_tangent(const Polyline& loop, double s, const Xform& t) {
+  const double ds = std::max(0.5 / t.scale, 1e-6);
+  const Point a = t(point_at(loop, s - ds)), b = t(point_at(loop, s + ds));
+  const double d = geometry::distance(a, b);
+  return d > 0.0 ? (b - a) * (1.0 / d) : Point{1.0, 0.0};
+}
+
+double section_span(const ReportSection& s, const Polyline& loop) {
+  double per = 0.0;
+  for (size_t i = 0; i < loop.size(); ++i) per += geometry::distance(loop[i], loop[(i + 1) % loop.size()]);
+  if (per <= 0.0) return 0.0;
+  double span = std::fmod(s.s1 - s.s0, per);
+  if (span < 0.0) span += per;
+  if (span <= 1e-9 * per) span = s.length > 0.5 * per ? per : 0.0;
+  return span;
+}
+
+void MapPainter::draw() {
+  unreachable_bands();
+  closure();
+  target();
+  path_lines();
+  relief_cuts();
+  pilot_leads();
+  section_bands();
+  direction_arrows();
+  pilot_holes();
+  start_mark();
+  order_badges();
+  unreachable_labels();
+  relief_labels();
+}
+
+void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
+  stroke_line(cr_, page, c, width, alpha, cap);
+  grid_.mark_line(page, width);
+}
+
+void MapPainter::place_label(Point at, const std::string& s, Rgb c, double size) {
+  font(cr_, size, true);
+  label(cr_, at.x, at.y + 0.35 * size, s, c, Align::Centre);
+  grid_.mark_rect(around(at, text_width(cr_, s) + 2.0, size + 2.0));
+}
+
+std::vector<Point> MapPainter::around_box(const BBox& b, double w, double h) const {
+  std::vector<Point> c;
+  const Point mid{0.5 * (b.xmin + b.xmax), 0.5 * (b.ymin + b.ymax)};
+  for (double d : {4.0, 12.0, 24.0, 40.0}) {
+    c.push_back({mid.x, b.ymax + d + 0.5 * h});
+    c.push_back({mid.x, b.ymin - d - 0.5 * h});
+    c.push_back({b.xmax + d + 0.5 * w, mid.y});
+    c.push_back({b.xmin - d - 0.5 * w, mid.y});
+    c.push_back({b.xmax + d + 0.5 * w, b.ymax + d + 0.5 * h});
+    c.push_back({b.xmin - d - 0.5 * w, b.ymin - d - 0.5 * h});
+  }
+  return c;
+}
+
+void MapPainter::unreachable_bands() {
+  for (const auto& u : in_.unreachable) {
+    Polyline page = to_page(u.points, t_, false);
+    if (page.size() == 1) page.push_back(page.front());
+    // The band is under everything: it takes no room from labels.
+    stroke_line(cr_, page, kUnreachable, kUnreachableWidth, 0.55);
+  }
+}
+
+void MapPainter::closure() {
+  dashes(cr_, 5.0, 3.0);
+  for (const auto& c : in_.closure) line(to_page(c, t_, true), kClosure, 0.8);
+  no_dashes(cr_);
+}
+
+void MapPainter::target() {
+  for (const auto& l : in_.loops) line(to_page(l.points, t_, true), kTarget, 0.7);
+}
+
+void MapPainter::section_bands() {
+  // Long types first, so short C and S stretches stay visible on top.
+  for (char type : {'O', 'I', 'C', 'S'})
+    for (const auto& s : in_.sections) {
+      if (s.type != type) continue;
+      const Polyline* loop = loop_points(s.loop);
+      if (!loop) continue;
+      Polyline page = to_page(stretch(*loop, s.s0, s.s1, s.length), t_, false);
+      if (page.size() == 1) page.push_back(page.front());
+      line(page, type_colour(s.type), kBandWidth);
+    }
+}
+
+void MapPainter::path_lines() {
+  // Forward cuts, then links, then reverse moves on top (they retrace earlier kerf).
+  for (const auto& r : in_.runs)
+    if (r.direction > 0 && r.kind != 'L') line(to_page(r.points, t_, false), type_colour(r.kind), kRunWidth);
+  for (const auto& r : in_.runs)
+    if (r.direction > 0 && r.kind == 'L') {
+      const Polyline page = to_page(r.points, t_, false);
+      line(page, kLinkEdge, kLinkWidth + 1.0);
+      line(page, kLink, kLinkWidth);
+    }
+  dashes(cr_, 3.0, 1.8);
+  for (const auto& r : in_.runs)
+    if (r.direction < 0)
+      line(offset(to_page(r.points, t_, false), kReverseOffset), kReverse, kReverseWidth, 1.0, CAIRO_LINE_CAP_BUTT);
+  no_dashes(cr_);
+}
+
+void MapPainter::direction_arrows() {
+  for (const auto& r : in_.runs)
+    if (r.direction > 0)
+      arrows_along(cr_, to_page(r.points, t_, false), r.kind == 'L' ? kLinkEdge : type_colour(r.kind), kArrowSize,
+                   kArrowSpacing, 24.0);
+  for (const auto& r : in_.runs)
+    if (r.direction < 0)
+      arrows_along(cr_, offset(to_page(r.points, t_, false), kReverseOffset), kReverse, 4.5, kArrowSpacing, 24.0);
+}
+
+void MapPainter::relief_cuts() {
+  dashes(cr_, 6.0, 3.0);
+  for (const auto& u : in_.unreachable) line(to_page(u.relief_cut, t_, false), kRelief, 1.8, 1.0, CAIRO_LINE_CAP_BUTT);
+  no_dashes(cr_);
+}
+
+void scale_bar(cairo_t* cr, const Xform& t, double x, double y, double max_w, bool print_ratio) {
+  const double want = max_w / t.scale;
+  double len = std::pow(10.0, std::floor(std::log10(want)));
+  if (5.0 * len <= want) len *= 5.0;
+  else if (2.0 * len <= want) len *= 2.0;
+  const double w = len * t.scale;
+  for (int i = 0; i < 4; ++i) {
+    cairo_rectangle(cr, x + i * w / 4, y, w / 4, 4.0);
+    colour(cr, i % 2 == 0 ? kBlack : kWhite);
+    cairo_fill_preserve(cr);
+    colour(cr, kBlack);
+    cairo_set_line_width(cr, 0.6);
+    cairo_stroke(cr);
+  }
+  font(cr, 7.5);
+  text(cr, x, y + 13.0, "0", kBlack, Align::Centre);
+  const std::string end = len >= 1000.0 ? fmt("%g m", len / 1000.0) : fmt("%g mm", len);
+  text(cr, x + w, y + 13.0, end, kBlack, Align::Centre);
+  if (!print_ratio) return;
+  // What one drawing mm is on paper, when the PDF is printed at 100 %.
+  const double ratio = 1.0 / (t.scale * 25.4 / 72.0);
+  font(cr, 6.5);
+  const std::string r = ratio >= 10.0 ? "1:" + fmt("%.0f", ratio)
+                        : ratio >= 1.0  ? "1:" + fmt("%.2g", ratio)
+                                        : fmt("%.3g", 1.0 / ratio) + ":1";  // an enlargement
+  text(cr, x + w + 22.0, y + 5.0, "scale " + r + " when printed on A4 at 100 %", kGrey);
+}
+
+}  // namespace kerf::exporters::detail

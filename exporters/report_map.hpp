@@ -1,0 +1,79 @@
+// Internal to kerf_exporter_report: the drawing of a plan on one view of the page (the
+// overview, a part's page, an inset). Use: MapPainter(cr, input, xform, grid, view).draw()
+// with the view clipped; the grid holds the ink already there and gets the map's.
+// report_map.cpp draws the curve, the sections, the links and the path; report_labels.cpp
+// the marks and labels (pilot holes, start, order numbers, unreachable stretches, relief
+// cuts), each placed where it hides least.
+#pragma once
+
+#include <cairo.h>
+
+#include <string>
+#include <vector>
+
+#include "exporters/report_cairo.hpp"
+#include "exporters/report_ink.hpp"
+
+namespace kerf::exporters::detail {
+
+// Direction of the loop at arc length s, in page units (unit vector, y down).
+Point page_tangent(const Polyline& loop, double s, const Xform& t);
+
+// Arc length a section spans on its loop (the whole loop for a full-loop section).
+double section_span(const ReportSection& s, const Polyline& loop);
+
+// A scale bar at (x, y): the longest 1, 2 or 5 x 10^k mm that fits in `max_w` pt.
+void scale_bar(cairo_t* cr, const Xform& t, double x, double y, double max_w, bool print_ratio);
+
+class MapPainter {
+ public:
+  MapPainter(cairo_t* cr, const ReportInput& in, const Xform& t, InkGrid& grid, Rect view)
+      : cr_(cr), in_(in), t_(t), grid_(grid), view_(view) {}
+
+  // Section colours go over the paths: on the curve a forward path is the band's own colour
+  // anyway, reverse moves sit beside it, and however busy the cutting, the type of every
+  // stretch of the curve stays readable. Direction arrows and marks go on top.
+  void draw();
+
+ private:
+  // Marks of things off this view are not drawn (their lines are clipped anyway).
+  bool visible(Point p) const { return p.x >= view_.x && p.y >= view_.y && p.x <= view_.x + view_.w && p.y <= view_.y + view_.h; }
+
+  const Polyline* loop_points(int loop) const {
+    if (loop < 0 || static_cast<size_t>(loop) >= in_.loops.size()) return nullptr;
+    const Polyline& p = in_.loops[static_cast<size_t>(loop)].points;
+    return p.size() >= 2 ? &p : nullptr;
+  }
+
+  void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
+  // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
+  void place_label(Point at, const std::string& s, Rgb c, double size);
+  // Candidates around a box, nearest first: below, above, right, left, then further out.
+  std::vector<Point> around_box(const BBox& b, double w, double h) const;
+
+  // report_map.cpp: the curve, sections, links and path.
+  void unreachable_bands();
+  void closure();
+  void target();
+  void section_bands();
+  void path_lines();
+  void direction_arrows();
+  void relief_cuts();
+
+  // report_labels.cpp: marks and labels.
+  void relief_labels();
+  void pilot_mark(Point p, bool filled, size_t count);
+  void pilot_leads();  // dotted leads from each proposed pilot hole to the stretch it serves
+  void pilot_holes();
+  void start_mark();
+  void order_badges();
+  void unreachable_labels();
+
+  cairo_t* cr_;
+  const ReportInput& in_;
+  Xform t_;
+  InkGrid& grid_;
+  Rect view_;
+};
+
+}  // namespace kerf::exporters::detail

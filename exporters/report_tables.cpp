@@ -1,0 +1,192 @@
+// The PDF's tables (report_tables.hpp).
+#include "exporters/report_tables.hpp"
+
+#include <algorithm>
+
+#include "exporters/report_cairo.hpp"
+
+namespace kerf::exporters::detail {
+
+namespace {
+
+struct Column {
+  const char* title;
+  double width;
+  Align align;
+};
+
+class Table {
+ public:
+  Table(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks, int& page)
+      : cr_(cr), in_(in), hooks_(hooks), page_(page) {}
+
+  void begin(const std::string& title, std::vector<Column> cols) {
+    cols_ = std::move(cols);
+    title_ = title;
+    if (y_ + 60.0 > kPageHeight - 40.0) new_page();
+    if (hooks_.bookmark) hooks_.bookmark(title, page_);
+    font(cr_, 11.0, true);
+    text(cr_, kMargin, y_ + 11.0, title, kBlack);
+    y_ += 20.0;
+    header();
+  }
+
+  // One row; `swatch` colours a small bar before the first cell.
+  void row(const std::vector<std::string>& cells, const Rgb* swatch = nullptr, Rgb c = kBlack) {
+    constexpr double kRow = 12.0;
+    font(cr_, 7.5);
+    std::vector<std::vector<std::string>> lines;
+    size_t height = 1;
+    for (size_t i = 0; i < cols_.size() && i < cells.size(); ++i) {
+      lines.push_back(wrap(cr_, cells[i], cols_[i].width - 6.0));
+      if (lines.back().empty()) lines.back().push_back("");
+      height = std::max(height, lines.back().size());
+    }
+    const double h = kRow + 9.0 * static_cast<double>(height - 1);
+    if (y_ + h > kPageHeight - 40.0) {
+      new_page();
+      header();
+    }
+    if (stripe_) {
+      cairo_rectangle(cr_, kMargin, y_, total_width(), h);
+      cairo_set_source_rgb(cr_, 0.96, 0.96, 0.96);
+      cairo_fill(cr_);
+    }
+    stripe_ = !stripe_;
+    double x = kMargin;
+    font(cr_, 7.5);
+    for (size_t i = 0; i < lines.size(); ++i) {
+      double cx = x + 3.0;
+      if (i == 0 && swatch) {
+        cairo_rectangle(cr_, cx, y_ + 3.0, 10.0, 6.0);
+        colour(cr_, *swatch);
+        cairo_fill(cr_);
+        cx += 14.0;
+      }
+      for (size_t k = 0; k < lines[i].size(); ++k) {
+        const double ty = y_ + 8.5 + 9.0 * static_cast<double>(k);
+        if (cols_[i].align == Align::Right) text(cr_, x + cols_[i].width - 3.0, ty, lines[i][k], c, Align::Right);
+        else text(cr_, cx, ty, lines[i][k], c);
+      }
+      x += cols_[i].width;
+    }
+    y_ += h;
+  }
+
+  void gap(double d) { y_ += d; }
+
+  void start() { first_page(); }
+
+ private:
+  double total_width() const {
+    double w = 0.0;
+    for (const auto& c : cols_) w += c.width;
+    return w;
+  }
+
+  void first_page() {
+    page_start(cr_);
+    page_header(cr_, in_, "sections and stretches", page_);
+    y_ = kMapTop - 20.0;
+  }
+
+  void new_page() {
+    hooks_.next_page();
+    ++page_;
+    first_page();
+    if (!title_.empty()) {
+      font(cr_, 11.0, true);
+      text(cr_, kMargin, y_ + 11.0, title_ + " (continued)", kBlack);
+      y_ += 20.0;
+    }
+  }
+
+  void header() {
+    font(cr_, 7.5, true);
+    double x = kMargin;
+    for (const auto& c : cols_) {
+      if (c.align == Align::Right) text(cr_, x + c.width - 3.0, y_ + 8.0, c.title, kBlack, Align::Right);
+      else text(cr_, x + 3.0, y_ + 8.0, c.title, kBlack);
+      x += c.width;
+    }
+    y_ += 11.0;
+    cairo_move_to(cr_, kMargin, y_);
+    cairo_line_to(cr_, kMargin + total_width(), y_);
+    colour(cr_, kBlack);
+    cairo_set_line_width(cr_, 0.6);
+    cairo_stroke(cr_);
+    y_ += 1.5;
+    stripe_ = false;
+  }
+
+  cairo_t* cr_;
+  const ReportInput& in_;
+  const DocumentHooks& hooks_;
+  int& page_;
+  std::vector<Column> cols_;
+  std::string title_;
+  double y_ = 0.0;
+  bool stripe_ = false;
+};
+
+}  // namespace
+
+void draw_tables(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks, int& page) {
+  Table t(cr, in, hooks, page);
+  t.start();
+  std::vector<const ReportSection*> secs;
+  for (const auto& s : in.sections) secs.push_back(&s);
+  std::stable_sort(secs.begin(), secs.end(), [](auto* a, auto* b) {
+    if ((a->order < 0) != (b->order < 0)) return a->order >= 0;
+    return a->order < b->order;
+  });
+  t.begin("Sections in cutting order",
+          {{"Type", 110, Align::Left}, {"Order", 45, Align::Right}, {"Section id", 60, Align::Right},
+           {"Loop", 40, Align::Right}, {"Part", 40, Align::Right}, {"From s (mm)", 70, Align::Right},
+           {"To s (mm)", 70, Align::Right}, {"Length (mm)", 70, Align::Right}, {"Time (s)", 60, Align::Right},
+           {"Direction", 110, Align::Left}});
+  for (const ReportSection* s : secs) {
+    const Rgb sw = type_colour(s->type);
+    int part = -1;
+    if (s->loop >= 0 && static_cast<size_t>(s->loop) < in.loops.size()) part = in.loops[static_cast<size_t>(s->loop)].part;
+    const std::string dir = s->direction > 0 ? "along the loop" : s->direction < 0 ? "against the loop" : "not followed";
+    t.row({std::string(type_name(s->type)) + " (" + s->type + ")", s->order >= 0 ? std::to_string(s->order + 1) : "not cut",
+           std::to_string(s->id), std::to_string(s->loop), part >= 0 ? std::to_string(part) : "-", fmt("%.1f", s->s0),
+           fmt("%.1f", s->s1), fmt("%.1f", s->length), fmt("%.1f", s->time), dir},
+          &sw);
+  }
+  if (!in.unreachable.empty()) {
+    t.gap(14.0);
+    t.begin("Unreachable stretches (orange on the drawing)",
+            {{"#", 25, Align::Right}, {"Loop", 35, Align::Right}, {"From s", 50, Align::Right},
+             {"To s", 50, Align::Right}, {"Length (mm)", 60, Align::Right}, {"Near (x, y) mm", 95, Align::Left},
+             {"Remedy", 150, Align::Left}, {"Reason", 320, Align::Left}});
+    for (size_t i = 0; i < in.unreachable.size(); ++i) {
+      const auto& u = in.unreachable[i];
+      std::string near = u.points.empty() ? "-" : fmt("(%.1f, ", u.points.front().x) + fmt("%.1f)", u.points.front().y);
+      std::string remedy;
+      if (u.pilot_hole) remedy = "pilot hole at " + fmt("(%.1f, ", u.pilot_hole->x) + fmt("%.1f)", u.pilot_hole->y);
+      if (!u.relief_cut.empty()) remedy += std::string(remedy.empty() ? "" : "; ") + "relief cut";
+      if (remedy.empty()) remedy = "none found";
+      t.row({std::to_string(i + 1), std::to_string(u.loop), fmt("%.1f", u.s0), fmt("%.1f", u.s1), fmt("%.1f", u.length),
+             near, remedy, u.reason},
+            nullptr, kBlack);
+    }
+  }
+  if (!in.links.empty()) {
+    t.gap(14.0);
+    t.begin("Links (yellow on the drawing)", {{"Link", 40, Align::Right}, {"Kind", 100, Align::Left},
+                                              {"From section", 80, Align::Right}, {"To section", 80, Align::Right},
+                                              {"Length (mm)", 80, Align::Right}});
+    for (const auto& l : in.links)
+      t.row({std::to_string(l.id), l.kind, l.from_section >= 0 ? std::to_string(l.from_section) : "-",
+             l.to_section >= 0 ? std::to_string(l.to_section) : "-", fmt("%.1f", l.length)});
+  }
+  if (!in.summary.warnings.empty()) {
+    t.gap(14.0);
+    t.begin("Warnings", {{"#", 25, Align::Right}, {"Warning", 760, Align::Left}});
+    for (size_t i = 0; i < in.summary.warnings.size(); ++i) t.row({std::to_string(i + 1), in.summary.warnings[i]});
+  }
+}
+
+}  // namespace kerf::exporters::detail
