@@ -165,57 +165,61 @@ void read_sections(const Fields& f, const json& j, PlanFile& p) {
   }
 }
 
-void read_links(const Fields& f, const json& j, PlanFile& p) {
-  const json* links = f.optional_array(j, "links", "");
-  if (!links) return;
-  for (size_t i = 0; i < links->size(); ++i) {
-    const json& o = (*links)[i];
-    const std::string w = at("links", i);
-    PlanFileLink l;
-    l.id = f.integer(o, "id", w);
-    l.kind = f.text_or(o, "kind", w);
-    l.from_section = f.integer_or(o, "from_section", -1, w);
-    l.to_section = f.integer_or(o, "to_section", -1, w);
-    l.length = f.number_or(o, "length", 0.0, w);
-    p.links.push_back(std::move(l));
+// Calls entry(o, where) for each element of the optional array j[key].
+template <class Entry>
+void each_entry(const Fields& f, const json& j, const char* key, Entry&& entry) {
+  const json* items = f.optional_array(j, key, "");
+  if (!items) return;
+  for (size_t i = 0; i < items->size(); ++i) entry((*items)[i], at(key, i));
+}
+
+PlanFileLink link_of(const Fields& f, const json& o, const std::string& w) {
+  PlanFileLink l;
+  l.id = f.integer(o, "id", w);
+  l.kind = f.text_or(o, "kind", w);
+  l.from_section = f.integer_or(o, "from_section", -1, w);
+  l.to_section = f.integer_or(o, "to_section", -1, w);
+  l.length = f.number_or(o, "length", 0.0, w);
+  return l;
+}
+
+PlanFileUnreachable unreachable_of(const Fields& f, const json& o, const std::string& w) {
+  PlanFileUnreachable u;
+  u.loop = f.integer(o, "loop", w);
+  u.s0 = f.number_or(o, "s0", 0.0, w);
+  u.s1 = f.number_or(o, "s1", 0.0, w);
+  u.length = f.number_or(o, "length", 0.0, w);
+  u.points = f.polyline(f.member(o, "points", w), w + ".points");
+  u.reason = f.text_or(o, "reason", w);
+  if (const json* rem = f.optional(o, "remedy")) {
+    if (const json* ph = f.optional(*rem, "pilot_hole")) u.pilot_hole = f.point(*ph, w + ".remedy");
+    if (const json* rc = f.optional(*rem, "relief_cut")) u.relief_cut = f.polyline(*rc, w + ".remedy");
   }
+  return u;
+}
+
+PlanFilePilotHole pilot_hole_of(const Fields& f, const json& o, const std::string& w) {
+  PlanFilePilotHole h;
+  h.loop = f.integer(o, "loop", w);
+  h.at = f.point(f.member(o, "at", w), w);
+  if (const json* b = f.optional(o, "blade")) h.blade = f.point(*b, w);
+  const json* used = f.optional(o, "used");
+  h.used = used && used->is_boolean() && used->get<bool>();
+  return h;
+}
+
+void read_links(const Fields& f, const json& j, PlanFile& p) {
+  each_entry(f, j, "links", [&](const json& o, const std::string& w) { p.links.push_back(link_of(f, o, w)); });
 }
 
 void read_unreachable(const Fields& f, const json& j, PlanFile& p) {
-  const json* un = f.optional_array(j, "unreachable", "");
-  if (!un) return;
-  for (size_t i = 0; i < un->size(); ++i) {
-    const json& o = (*un)[i];
-    const std::string w = at("unreachable", i);
-    PlanFileUnreachable u;
-    u.loop = f.integer(o, "loop", w);
-    u.s0 = f.number_or(o, "s0", 0.0, w);
-    u.s1 = f.number_or(o, "s1", 0.0, w);
-    u.length = f.number_or(o, "length", 0.0, w);
-    u.points = f.polyline(f.member(o, "points", w), w + ".points");
-    u.reason = f.text_or(o, "reason", w);
-    if (const json* rem = f.optional(o, "remedy")) {
-      if (const json* ph = f.optional(*rem, "pilot_hole")) u.pilot_hole = f.point(*ph, w + ".remedy");
-      if (const json* rc = f.optional(*rem, "relief_cut")) u.relief_cut = f.polyline(*rc, w + ".remedy");
-    }
-    p.unreachable.push_back(std::move(u));
-  }
+  each_entry(f, j, "unreachable",
+             [&](const json& o, const std::string& w) { p.unreachable.push_back(unreachable_of(f, o, w)); });
 }
 
 void read_pilot_holes(const Fields& f, const json& j, PlanFile& p) {
-  const json* ph = f.optional_array(j, "pilot_holes", "");
-  if (!ph) return;
-  for (size_t i = 0; i < ph->size(); ++i) {
-    const json& o = (*ph)[i];
-    const std::string w = at("pilot_holes", i);
-    PlanFilePilotHole h;
-    h.loop = f.integer(o, "loop", w);
-    h.at = f.point(f.member(o, "at", w), w);
-    if (const json* b = f.optional(o, "blade")) h.blade = f.point(*b, w);
-    const json* used = f.optional(o, "used");
-    h.used = used && used->is_boolean() && used->get<bool>();
-    p.pilot_holes.push_back(h);
-  }
+  each_entry(f, j, "pilot_holes",
+             [&](const json& o, const std::string& w) { p.pilot_holes.push_back(pilot_hole_of(f, o, w)); });
 }
 
 }  // namespace

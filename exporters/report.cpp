@@ -89,6 +89,16 @@ void write_reports(const ReportInput& input, const std::string& stem, const std:
 
 ReportLayout overview_layout(const ReportInput& input) { return detail::layout_of_overview(input); }
 
+ReportPlacement overview_placement(const ReportInput& input) {
+  ReportPlacement placement;
+  detail::DocumentHooks hooks;
+  hooks.placement = &placement;
+  // The SVG's drawing, the bytes thrown away: the records are what the drawing did.
+  canvas::svg_bytes(detail::kPageWidth, detail::kPageHeight, kWho,
+                    [&](canvas::Canvas& c) { detail::draw_document(c.cr(), input, false, hooks); });
+  return placement;
+}
+
 ReportColour report_colour(char what) { return detail::colour_of(what); }
 
 }  // namespace kerf::exporters

@@ -134,6 +134,28 @@ struct ReportLayout {
 };
 ReportLayout overview_layout(const ReportInput& input);
 
+// What the overview page placed where, from the drawing code's own records (pt, y down): for
+// tests that the report does not crowd. Labels are every text label and order number on the
+// overview's map as drawn; none covers another, none leaves the map, and a label that finds
+// no free place is left out (counted in `dropped`; the PDF's tables list everything).
+struct ReportBox {
+  double x = 0.0, y = 0.0, w = 0.0, h = 0.0;
+  bool intersects(const ReportBox& o) const {
+    return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h;
+  }
+  bool contains(const ReportBox& o) const {
+    return o.x >= x && o.y >= y && o.x + o.w <= x + w && o.y + o.h <= y + h;
+  }
+};
+struct ReportPlacement {
+  std::vector<ReportBox> labels;
+  size_t dropped = 0;
+  ReportBox map;          // the overview's map area
+  ReportBox legend;       // the legend as drawn
+  ReportBox legend_room;  // the side panel's room for it, down to the map's bottom
+};
+ReportPlacement overview_placement(const ReportInput& input);
+
 // The colour something is drawn in, as it shows on white paper (0-255 per channel): a section
 // type or path kind O C I S, L link, R reverse move, U unreachable band, P pilot hole,
 // X relief cut, K closure. Tests and docs use it; the paper's colours are the reference.

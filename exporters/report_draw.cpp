@@ -52,8 +52,25 @@ void status_line(cairo_t* cr, const ReportInput& in) {
   }
 }
 
+// The side panel: the title block, then the legend, which always fits above the map's bottom
+// (the title block gives up warning rows for it).
+void side_panel(cairo_t* cr, const ReportInput& in, bool more_pages, ReportPlacement* placement) {
+  constexpr double kGap = 6.0;  // between title block and legend
+  const double x = kPageWidth - kMargin - kPanelWidth;
+  const double legend_height = measured_legend_height(cr, x, kPanelWidth);
+  Panel panel(cr, x, kMapTop, kPanelWidth);
+  title_block(panel, in, more_pages, kMapBottom - kGap - legend_height);
+  panel.gap(kGap);
+  const double top = panel.y();
+  legend(panel, cr);
+  if (placement) {
+    placement->legend = {x, top, kPanelWidth, panel.y() - top};
+    placement->legend_room = {x, top, kPanelWidth, kMapBottom - top};
+  }
+}
+
 void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const std::string& what, int page,
-                   bool more_pages, const std::vector<Detail>& details, bool inset) {
+                   bool more_pages, const std::vector<Detail>& details, bool inset, ReportPlacement* placement) {
   page_start(cr);
   page_header(cr, in, what, page);
   status_line(cr, in);
@@ -67,13 +84,21 @@ void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const 
   cairo_rectangle(cr, area.x, area.y, area.w, area.h);
   cairo_clip(cr);
   InkGrid grid(area);
-  if (spot) grid.mark_rect(*spot);
+  MapPainter painter(cr, in, t, grid, area);
+  painter.record_into(placement);
+  if (placement) placement->map = {area.x, area.y, area.w, area.h};
+  if (spot) {
+    grid.mark_rect(*spot);
+    painter.keep_out(*spot);
+  }
   for (const Detail& d : details) {
     const Rect r = page_rect(d.frame, t);
     grid.mark_line({{r.x, r.y}, {r.x + r.w, r.y}, {r.x + r.w, r.y + r.h}, {r.x, r.y + r.h}, {r.x, r.y}}, 2.0);
-    grid.mark_rect({r.x, r.y - 11.0, 9.0, 10.0});  // its letter
+    const Rect letter{r.x, r.y - 11.0, 9.0, 10.0};
+    grid.mark_rect(letter);
+    painter.keep_out(letter);
   }
-  MapPainter(cr, in, t, grid, area).draw();
+  painter.draw();
   // Every detail is marked where it is; the first also gets the inset when a corner is free.
   for (size_t i = 0; i < details.size(); ++i)
     if (!(spot && i == 0)) detail_marker(cr, details[i], t);
@@ -81,10 +106,7 @@ void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const 
   cairo_restore(cr);
   frame_box(cr, area, kRule, 0.6);
   scale_bar(cr, t, area.x + 4.0, area.y + area.h + 14.0, 150.0, true);
-  Panel panel(cr, kPageWidth - kMargin - kPanelWidth, kMapTop, kPanelWidth);
-  title_block(panel, in, more_pages);
-  panel.gap(6.0);
-  legend(panel, cr);
+  side_panel(cr, in, more_pages, placement);
 }
 
 BBox part_frame(const ReportInput& in, const ReportPart& part) {
@@ -133,13 +155,13 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
   // One page shows one detail, in its inset; the PDF gives each its own page as well.
   if (!all_pages && details.size() > 1) details.resize(1);
   if (hooks.bookmark) hooks.bookmark("Overview", page);
-  draw_map_page(cr, in, all, "overview", page, all_pages, details, true);
+  draw_map_page(cr, in, all, "overview", page, all_pages, details, true, hooks.placement);
   if (!all_pages) return;
   for (const Detail& d : details) {
     hooks.next_page();
     ++page;
     if (hooks.bookmark) hooks.bookmark("Detail " + d.name, page);
-    draw_map_page(cr, in, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false);
+    draw_map_page(cr, in, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr);
   }
   if (in.parts.size() > 1)
     for (size_t i = 0; i < in.parts.size(); ++i) {
@@ -147,7 +169,7 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
       ++page;
       const std::string what = "part " + std::to_string(i + 1) + " of " + std::to_string(in.parts.size());
       if (hooks.bookmark) hooks.bookmark("Part " + std::to_string(i + 1), page);
-      draw_map_page(cr, in, part_frame(in, in.parts[i]), what, page, true, {}, false);
+      draw_map_page(cr, in, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr);
     }
   hooks.next_page();
   ++page;

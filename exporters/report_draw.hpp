@@ -17,6 +17,7 @@ inline constexpr double kPageHeight = 595.28;
 struct DocumentHooks {
   std::function<void()> next_page;                                  // between pages
   std::function<void(const std::string& title, int page)> bookmark;  // PDF outline, may be empty
+  ReportPlacement* placement = nullptr;  // gets the overview's placement records, if set
 };
 
 // Draws the overview page; with `all_pages`, also a page per part (when there are several)

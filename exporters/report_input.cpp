@@ -26,19 +26,10 @@ Polyline polyline(const PlanXyLine& line) {
 }
 
 void copy_summary(const PlanFile& f, ReportSummary& s) {
-  s.source_file = f.source_file;
-  s.units = f.units;
-  s.tool = f.tool;
-  s.kerf_version = f.kerf_version;
-  s.rmin = f.rmin;
-  s.feed = f.feed;
-  s.kerf = f.kerf;
-  s.cutting = f.cutting;
-  s.reversing = f.reversing;
-  s.link = f.link;
-  s.duration = f.duration;
-  s.warnings = f.warnings;
-  s.complete = f.unreachable.empty();
+  s = ReportSummary{f.source_file, f.units, f.tool, f.kerf_version,
+                    f.rmin, f.feed, f.kerf,
+                    f.cutting, f.reversing, f.link,
+                    f.duration, f.unreachable.empty(), f.warnings};
 }
 
 void copy_plan_file(const PlanFile& f, ReportInput& in) {

@@ -28,7 +28,7 @@ void MapPainter::relief_labels() {
     for (double along : {0.0, 0.25, -0.25, 0.4, -0.4})
       for (double side : {9.0, -9.0, 18.0, -18.0, 30.0, -30.0})
         c.push_back(m + d * (along * page_length(page)) + n * (side + (side > 0 ? 0.3 : -0.3) * w * std::abs(d.y)));
-    place_label(best_spot(grid_, c, w, 9.0), s, kRelief, 7.0);
+    if (const auto at = free_spot(c, w, 9.0)) place_label(*at, s, kRelief, 7.0);
   }
 }
 
@@ -52,11 +52,10 @@ void MapPainter::pilot_mark(Point p, bool filled, size_t count) {
   const std::string s = count > 1 ? "pilot holes (" + std::to_string(count) + ")" : "pilot hole";
   font(cr_, 7.0, true);
   const double w = text_width(cr_, s) + 2.0;
-  place_label(best_spot(grid_,
-                        {p + Point{11.0 + 0.5 * w, -6.0}, p + Point{-11.0 - 0.5 * w, -6.0}, p + Point{0.0, -14.0},
-                         p + Point{0.0, 14.0}, p + Point{11.0 + 0.5 * w, 6.0}, p + Point{-11.0 - 0.5 * w, 6.0}},
-                        w, 9.0),
-              s, kPilot, 7.0);
+  const auto at = free_spot({p + Point{11.0 + 0.5 * w, -6.0}, p + Point{-11.0 - 0.5 * w, -6.0}, p + Point{0.0, -14.0},
+                             p + Point{0.0, 14.0}, p + Point{11.0 + 0.5 * w, 6.0}, p + Point{-11.0 - 0.5 * w, 6.0}},
+                            w, 9.0);
+  if (at) place_label(*at, s, kPilot, 7.0);
 }
 
 void MapPainter::pilot_leads() {
@@ -127,7 +126,7 @@ void MapPainter::start_mark() {
       for (double along : {-0.4, 0.6, -1.0})
         c.push_back(p + n * (side * 13.0) + u * (along * w));
     c.push_back(p - u * (9.0 + 0.5 * w));
-    place_label(best_spot(grid_, c, w, 10.0), "START", kBlack, 8.0);
+    if (const auto at = free_spot(c, w, 10.0)) place_label(*at, "START", kBlack, 8.0);
     return;
   }
 }
@@ -150,7 +149,9 @@ void MapPainter::order_badges() {
     std::vector<Point> c;
     for (double d : {11.0, 20.0, -11.0, 32.0, -20.0, 46.0})
       for (double along : {0.0, 12.0, -12.0, 24.0, -24.0}) c.push_back(on + n * d + u * along);
-    const Point at = best_spot(grid_, c, 2 * kR + 2.0, 2 * kR + 2.0);
+    const auto spot = free_spot(c, 2 * kR + 2.0, 2 * kR + 2.0);
+    if (!spot) continue;
+    const Point at = *spot;
     if (geometry::distance(at, on) > 14.0) stroke_line(cr_, {on, at}, type_colour(s->type), 0.6);
     cairo_new_sub_path(cr_);
     cairo_arc(cr_, at.x, at.y, kR, 0.0, 2 * M_PI);
@@ -163,6 +164,7 @@ void MapPainter::order_badges() {
     font(cr_, n_text.size() > 2 ? 5.5 : 7.0, true);
     text(cr_, at.x, at.y + 2.5, n_text, kBlack, Align::Centre);
     grid_.mark_rect(around(at, 2 * kR + 2.0, 2 * kR + 2.0));
+    take(around(at, 2 * kR + 2.0, 2 * kR + 2.0));
   }
 }
 
@@ -210,7 +212,9 @@ void MapPainter::unreachable_labels() {
       c.push_back({0.5 * (halo.xmin + halo.xmax), halo.ymax + d});
       c.push_back({0.5 * (halo.xmin + halo.xmax), halo.ymin - d});
     }
-    const Point at = best_spot(grid_, c, w, 10.0);
+    const auto spot = free_spot(c, w, 10.0);
+    if (!spot) continue;
+    const Point at = *spot;
     // A label pushed away from its stretch gets a leader, so it is not read as another's.
     const Rect box = around(at, w, 10.0);
     Point target = g.points.front();

@@ -5,6 +5,14 @@
 
 namespace kerf::exporters::detail {
 
+double measured_legend_height(cairo_t* cr, double x, double w) {
+  cairo_push_group(cr);
+  Panel p(cr, x, 0.0, w);
+  legend(p, cr);
+  cairo_pattern_destroy(cairo_pop_group(cr));
+  return p.y();
+}
+
 void legend(Panel& p, cairo_t* cr) {
   p.heading("Legend");
   auto band = [cr](Rgb c) {

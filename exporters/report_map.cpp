@@ -47,7 +47,41 @@ void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, c
 void MapPainter::place_label(Point at, const std::string& s, Rgb c, double size) {
   font(cr_, size, true);
   label(cr_, at.x, at.y + 0.35 * size, s, c, Align::Centre);
-  grid_.mark_rect(around(at, text_width(cr_, s) + 2.0, size + 2.0));
+  const Rect box = around(at, text_width(cr_, s) + 2.0, size + 2.0);
+  grid_.mark_rect(box);
+  take(box);
+}
+
+namespace {
+
+bool overlap(const Rect& a, const Rect& b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+bool inside(const Rect& outer, const Rect& r) {
+  return r.x >= outer.x && r.y >= outer.y && r.x + r.w <= outer.x + outer.w && r.y + r.h <= outer.y + outer.h;
+}
+
+}  // namespace
+
+std::optional<Point> MapPainter::free_spot(const std::vector<Point>& candidates, double w, double h) {
+  std::vector<Point> free;
+  for (const Point& c : candidates) {
+    const Rect box = around(c, w, h);
+    if (inside(view_, box) &&
+        std::none_of(taken_.begin(), taken_.end(), [&](const Rect& t) { return overlap(t, box); }))
+      free.push_back(c);
+  }
+  if (free.empty()) {
+    if (record_) ++record_->dropped;
+    return std::nullopt;
+  }
+  return best_spot(grid_, free, w, h);
+}
+
+void MapPainter::take(const Rect& r) {
+  taken_.push_back(r);
+  if (record_) record_->labels.push_back({r.x, r.y, r.w, r.h});
 }
 
 std::vector<Point> MapPainter::around_box(const BBox& b, double w, double h) const {

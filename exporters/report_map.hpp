@@ -8,6 +8,7 @@
 
 #include <cairo.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ class MapPainter {
   // stretch of the curve stays readable. Direction arrows and marks go on top.
   void draw();
 
+  // Labels keep clear of this box too (an inset drawn over the map later).
+  void keep_out(const Rect& r) { taken_.push_back(r); }
+  // Records every label placed, and every one left out, into `p` (may be null).
+  void record_into(ReportPlacement* p) { record_ = p; }
+
  private:
   // Marks of things off this view are not drawn (their lines are clipped anyway).
   bool visible(Point p) const { return p.x >= view_.x && p.y >= view_.y && p.x <= view_.x + view_.w && p.y <= view_.y + view_.h; }
@@ -48,6 +54,11 @@ class MapPainter {
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
   // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
   void place_label(Point at, const std::string& s, Rgb c, double size);
+  // Of candidate centres, the one hiding least ink whose w x h box lies inside the view and
+  // covers no label placed so far; none when every one is blocked (then counted as dropped).
+  std::optional<Point> free_spot(const std::vector<Point>& candidates, double w, double h);
+  // A label's or badge's box, taken: no later label may cover it.
+  void take(const Rect& r);
   // Candidates around a box, nearest first: below, above, right, left, then further out.
   std::vector<Point> around_box(const BBox& b, double w, double h) const;
 
@@ -74,6 +85,8 @@ class MapPainter {
   Xform t_;
   InkGrid& grid_;
   Rect view_;
+  std::vector<Rect> taken_;  // labels and badges placed, and keep-out boxes
+  ReportPlacement* record_ = nullptr;
 };
 
 }  // namespace kerf::exporters::detail

@@ -6,6 +6,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <string>
 
 #include "exporters/report_cairo.hpp"
@@ -29,8 +30,13 @@ class Panel {
     y_ += 3.0;
   }
 
+  // The height row(key, value) takes (its value wrapped to the panel).
+  double row_height(const std::string& value, bool bold = false) const {
+    font(cr_, 7.5, bold);
+    return 10.5 + 9.0 * static_cast<double>(std::max<size_t>(1, wrap(cr_, value, w_ - kKey).size()) - 1);
+  }
+
   void row(const std::string& key, const std::string& value, Rgb c = kBlack, bool bold = false) {
-    constexpr double kKey = 62.0;
     font(cr_, 7.5);
     text(cr_, x_, y_ + 7.5, key, kGrey);
     font(cr_, 7.5, bold);
@@ -61,6 +67,7 @@ class Panel {
   }
 
  private:
+  static constexpr double kKey = 62.0;  // width of a row's key column
   cairo_t* cr_;
   double x_, y_, w_;
 };
@@ -69,10 +76,15 @@ class Panel {
 std::string section_counts(const ReportInput& in);
 double unreachable_length(const ReportInput& in);  // mm, all stretches
 
-// The plan's figures: source, tool, lengths, time, completeness and the first warnings.
-void title_block(Panel& p, const ReportInput& in, bool more_pages);
+// The plan's figures: source, tool, lengths, time, completeness and the first warnings, as
+// many of those as end above `bottom` (the rest are counted: the PDF's last page lists all).
+void title_block(Panel& p, const ReportInput& in, bool more_pages, double bottom);
 
 // A sample and a line of words for everything the map draws.
 void legend(Panel& p, cairo_t* cr);
+
+// The height legend() takes in a panel of width w at x, measured by drawing it into a group
+// that is thrown away (the same context: the same fonts and wrapping).
+double measured_legend_height(cairo_t* cr, double x, double w);
 
 }  // namespace kerf::exporters::detail

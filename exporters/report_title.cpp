@@ -19,7 +19,7 @@ double unreachable_length(const ReportInput& in) {
   return len;
 }
 
-void title_block(Panel& p, const ReportInput& in, bool more_pages) {
+void title_block(Panel& p, const ReportInput& in, bool more_pages, double bottom) {
   const ReportSummary& s = in.summary;
   p.heading("Plan");
   p.row("Source", basename_of(s.source_file));
@@ -47,12 +47,20 @@ void title_block(Panel& p, const ReportInput& in, bool more_pages) {
                           length_text(unreachable_length(in)) + ") unreachable, in orange",
           kUnreachableText, true);
   }
-  constexpr size_t kShown = 3;
-  for (size_t i = 0; i < s.warnings.size() && i < kShown; ++i) p.row(i == 0 ? "Warnings" : "", s.warnings[i], kReverse);
-  if (s.warnings.size() > kShown)
-    p.row("", "and " + std::to_string(s.warnings.size() - kShown) + " more " +
-                  (more_pages ? "on the last page" : "in the plan summary"),
-          kReverse);
+  constexpr size_t kShown = 3;  // the first few: the panel is no list (the PDF's last page is)
+  const std::string where = more_pages ? "on the last page" : "in the plan summary";
+  auto more = [&](size_t shown) {
+    return (shown == 0 ? "" : "and ") + std::to_string(s.warnings.size() - shown) + " more " + where;
+  };
+  size_t shown = 0;
+  for (; shown < s.warnings.size() && shown < kShown; ++shown) {
+    // Room for this warning, and for the line counting the rest after it.
+    double need = p.row_height(s.warnings[shown]);
+    if (shown + 1 < s.warnings.size()) need += p.row_height(more(shown + 1));
+    if (p.y() + need > bottom) break;
+    p.row(shown == 0 ? "Warnings" : "", s.warnings[shown], kReverse);
+  }
+  if (s.warnings.size() > shown) p.row(shown == 0 ? "Warnings" : "", more(shown), kReverse);
 }
 
 }  // namespace kerf::exporters::detail

@@ -54,34 +54,36 @@ struct Tolerances {
   double speed_resolution = 1e-5;
   // A chord this short (or shorter) means the blade did not move.
   double still_distance = 1e-4;
-  // (1) Linear interpolation between rows stays within 0.05 mm of the path (formats.md), so
-  // the chord between rows may leave the line of their mean heading by that much sideways.
+
+  // (1) Motion. Linear interpolation between rows stays within 0.05 mm of the path
+  // (formats.md), so the chord between rows may leave the line of their mean heading by
+  // that much sideways.
   double heading_lateral = 0.05;
-  // (2) 2 sin(dtheta/2) / chord is exact for an arc; 1 % covers float error and rounding
-  // on short chords while catching any real turn tighter than Rmin by more than that.
+
+  // (2) Curvature. 2 sin(dtheta/2) / chord is exact for an arc; 1 % covers float error and
+  // rounding on short chords while catching any real turn tighter than Rmin by more.
   double curvature_relative = 0.01;
-  // (3) Reverse samples and the earlier forward kerf are both chords within 0.05 mm of
-  // the true path, so they may be 2 x 0.05 apart.
-  double reverse_distance = 0.1;
-  // (3) Heading difference at the nearest kerf point: 0.1 mm along an Rmin = 10 mm arc
-  // changes the heading by 0.01 rad; 0.02 rad over a 1.3 mm step is 0.026 mm sideways.
-  double reverse_heading = 0.02;
-  // (3) Reverse moves are also checked between rows, at points at most this far apart.
-  double reverse_step = 1.0;
-  // (4) Depth into material allowed for the path widened by half the kerf: the drawing's
-  // chord tolerance (0.01) plus the interpolation bound (0.05), rounded up.
+
+  // (3) Reverse. Reverse samples and the earlier forward kerf are both chords within 0.05 mm
+  // of the true path, so they may be 2 x 0.05 apart. Heading difference at the nearest kerf
+  // point: 0.1 mm along an Rmin = 10 mm arc changes the heading by 0.01 rad; 0.02 rad over a
+  // 1.3 mm step is 0.026 mm sideways. Reverse moves are also checked between rows, at points
+  // at most reverse_step apart.
+  double reverse_distance = 0.1, reverse_heading = 0.02, reverse_step = 1.0;
+
+  // (4) Part. Depth into material allowed for the path widened by half the kerf: the
+  // drawing's chord tolerance (0.01) plus the interpolation bound (0.05), rounded up.
   double part_penetration = 0.1;
-  // (5) docs/check.md: L sampled at <= 0.5 mm, each sample within 0.25 mm of the path.
-  double coverage_distance = 0.25;
-  double coverage_step = 0.5;
-  // (5) Samples of L this near a reported unreachable polyline are excluded: plan.json
+
+  // (5) Coverage (docs/check.md): L sampled at <= 0.5 mm, each sample within 0.25 mm of the
+  // path. Samples of L this near a reported unreachable polyline are excluded: plan.json
   // samples those stretches at <= 1 mm, whose chords stay within half of that of L.
+  double coverage_distance = 0.25, coverage_step = 0.5;
   double unreachable_distance = 0.5;
+
   // (6) Limits may be exceeded by these fractions: v is written to 1e-6 mm/s, and 0.5 %
   // is below anything a robot could feel while catching a planner that ignores a limit.
-  double speed_relative = 0.005;
-  double accel_relative = 0.02;
-  double wheel_relative = 0.005;
+  double speed_relative = 0.005, accel_relative = 0.02, wheel_relative = 0.005;
 };
 
 struct CheckOptions {

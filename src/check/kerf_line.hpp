@@ -5,9 +5,10 @@
 //
 // How: every edge of every loop moves by `offset` along its waste-side normal (material lies
 // left of every loop, so the waste is on the right), with an arc of radius `offset` round each
-// vertex where the loop turns left (the waste wraps round it). That raw curve is sampled at
-// most `step` apart; a sample nearer the drawing than `offset` (less a float slack) is not on
-// L: it lies where two moved edges overlap, or where a feature is narrower than the kerf.
+// vertex where the loop turns left (the waste wraps round it); where it turns right the moved
+// edges are trimmed to where they meet. That raw curve is sampled at most `step` apart; a
+// sample nearer the drawing than `offset` (less a float slack) is not on L: it lies where moved
+// edges further apart overlap, or where a feature is narrower than the kerf.
 // It does NOT build L as polygons or repair its topology: check (5) needs samples only.
 #pragma once
 

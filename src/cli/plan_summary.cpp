@@ -20,7 +20,10 @@ std::string metres(double mm) { return fixed(mm / 1000, 3) + " m"; }
 std::string written(const pipeline::Outputs& outputs) {
   std::string out;
   for (pipeline::Output o : pipeline::kAllOutputs)
-    if (outputs.has(o)) out += (out.empty() ? "" : ",") + std::string(pipeline::extension(o));
+    if (outputs.has(o)) {
+      if (!out.empty()) out += ',';
+      out += pipeline::extension(o);
+    }
   return out;
 }
 

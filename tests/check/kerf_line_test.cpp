@@ -68,6 +68,19 @@ TEST(KerfLine, EverySampleLiesHalfTheKerfIntoTheWaste) {
   EXPECT_NEAR(length_of(L[1]), 4 * (60 - 2 * e), 4 * kStep);
 }
 
+TEST(KerfLine, AFinelyDrawnHoleKeepsItsWholeLength) {
+  // 4000 vertices on a 30 mm hole: edges far shorter than the sampling step, each turning
+  // right a little; their moved copies are trimmed where they meet, not dropped.
+  geometry::Polyline hole = test::circle({100, 100}, 30.0, 4000);
+  std::reverse(hole.begin(), hole.end());
+  const geometry::Outline o = test::outline_of({square(0, 0, 200, false), hole});
+  const check::detail::Material material(o);
+  const double e = 1.0;
+  const auto L = check::detail::kerf_line(o, material, e, kStep);
+  EXPECT_NEAR(length_of(L[1]), 2 * kPi * (30.0 - e), 0.01 * 2 * kPi * 30.0);
+  for (const auto& q : L[1]) EXPECT_NEAR(distance_to_drawing(o, q.p), e, 1e-6);
+}
+
 TEST(KerfLine, OffsetZeroIsTheDrawingAndNarrowFeaturesVanish) {
   const geometry::Outline o = plate();
   const check::detail::Material material(o);

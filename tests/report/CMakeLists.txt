@@ -1,7 +1,7 @@
 # The plan report: inputs, the three formats, pixels and text of the rendered pages
 # (poppler's pdftoppm and pdftotext), SVG well-formedness (libxml2), and `kerf report`.
 kerf_test(kerf_report_test SOURCES report_test.cpp
-  DEPS kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic
+  DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic
        nlohmann_json::nlohmann_json)
 
 find_program(KERF_PDFTOPPM pdftoppm)
@@ -9,13 +9,17 @@ find_program(KERF_PDFTOTEXT pdftotext)
 find_program(KERF_PDFINFO pdfinfo)
 if(KERF_PDFTOPPM AND KERF_PDFTOTEXT AND KERF_PDFINFO)
   kerf_test(kerf_report_render_test SOURCES report_render_test.cpp
-    DEPS kerf_exporter_report kerf_planner kerf_timing kerf_formats kerf_format_atomic
+    DEPS kerf_pipeline kerf_exporter_report kerf_planner kerf_timing kerf_formats kerf_format_atomic
          LibXml2::LibXml2 PkgConfig::CAIRO)
 
   kerf_test(kerf_report_cli_test SOURCES report_cli_test.cpp
-    DEPS kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic)
+    DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic)
   target_compile_definitions(kerf_report_cli_test PRIVATE KERF_EXE="$<TARGET_FILE:kerf>")
   add_dependencies(kerf_report_cli_test kerf)
 else()
   message(WARNING "poppler-utils (pdftoppm, pdftotext, pdfinfo) not found: report render tests skipped")
 endif()
+
+# Labels and order numbers never overlap, and the legend fits (from the drawing's own records).
+kerf_test(kerf_report_crowding_test SOURCES report_crowding_test.cpp
+  DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic)

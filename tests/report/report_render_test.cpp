@@ -246,16 +246,9 @@ TEST_F(ReportRender, SeveralPartsGetAPageEach) {
               "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1400mm\" height=\"600mm\" viewBox=\"0 0 1400 600\">"
               "<rect x=\"100\" y=\"100\" width=\"400\" height=\"300\"/>"
               "<rect x=\"800\" y=\"100\" width=\"400\" height=\"300\"/></svg>\n");
-  const formats::Drawing d = formats::read_drawing(svg, formats::ReadOptions{});
-  ASSERT_EQ(d.outline.parts.size(), 2u);
-  const planner::Plan plan = planner::SectionPlanner(planner::PlannerConfig{}).solve(d.outline);
-  formats::TrajectoryMeta meta;
-  meta.source = "two_parts.svg";
-  const formats::Trajectory traj = timing::time_plan(plan, timing::TimingConfig{}, meta);
-  exporters::PlanSource src;
-  src.file = svg;
-  src.feed = 26.6;
-  const ReportInput in = exporters::report_input(plan, traj, src);
+  const pipeline::Result run = pipeline::run(svg, {}, {});
+  ASSERT_EQ(run.drawing.outline.parts.size(), 2u);
+  const ReportInput in = exporters::report_input(run.plan, run.trajectory, run.source);
   const std::string pdf = pdf_of(in, "parts");
   const int pages = pdf_pages(pdf);
   EXPECT_GE(pages, 4);  // overview, part 1, part 2, tables

@@ -19,9 +19,8 @@
 
 #include "exporters/report.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/readers.hpp"
-#include "planner/section_planner.hpp"
-#include "timing/timing.hpp"
+#include "formats/profile.hpp"
+#include "pipeline/pipeline.hpp"
 
 namespace kerf::test {
 
@@ -204,7 +203,7 @@ inline ReportInput synthetic_input(double size = 100.0) {
   return in;
 }
 
-// A real plan of a sample, planned and timed as `kerf plan` does with the default tool.
+// A real plan of a sample, planned and timed by kerf plan's pipeline with the default tool.
 struct RealPlan {
   planner::Plan plan;
   formats::Trajectory trajectory;
@@ -213,21 +212,10 @@ struct RealPlan {
 };
 
 inline RealPlan plan_sample(const std::string& name) {
-  RealPlan r;
-  const std::string path = std::string(KERF_SOURCE_DIR) + "/samples/" + name;
-  const formats::Drawing d = formats::read_drawing(path, formats::ReadOptions{});
-  planner::PlannerConfig cfg;
-  r.plan = planner::SectionPlanner(cfg).solve(d.outline);
-  formats::TrajectoryMeta meta;
-  meta.source = name;
-  meta.kerf_version = "test";
-  timing::TimingConfig tcfg;
-  r.trajectory = timing::time_plan(r.plan, tcfg, meta);
-  r.source.file = "samples/" + name;
-  r.source.units = d.units;
-  r.source.tool = "paper-create";
-  r.source.feed = tcfg.feed;
-  r.source.duration = timing::duration(r.trajectory);
+  const pipeline::Settings settings =
+      pipeline::settings_for(formats::default_tool_profile(), formats::default_robot_profile());
+  pipeline::Result run = pipeline::run("samples/" + name, settings, {});  // tests run in the source tree
+  RealPlan r{std::move(run.plan), std::move(run.trajectory), run.source, {}};
   r.input = exporters::report_input(r.plan, r.trajectory, r.source);
   return r;
 }
