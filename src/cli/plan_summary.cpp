@@ -30,8 +30,7 @@ std::string written(const pipeline::Outputs& outputs) {
 void headline(std::ostream& m, const std::string& input, const std::string& stem, const pipeline::Result& r,
               const pipeline::Settings& s, const pipeline::Outputs& outputs) {
   const planner::Plan& plan = r.plan;
-  int counts[4] = {0, 0, 0, 0};
-  for (const auto& sec : plan.sections) ++counts[static_cast<int>(sec.type)];
+  const auto counts = planner::count_by_type(plan.sections).n;
   m << input << ": " << (plan.status == planner::PlanStatus::Complete ? "complete" : "INCOMPLETE") << ", "
     << plan.sections.size() << " sections (O " << counts[0] << ", C " << counts[1] << ", I " << counts[2]
     << ", S " << counts[3] << "), cut " << metres(plan.cutting_length()) << ", reversed "
