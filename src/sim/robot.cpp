@@ -69,8 +69,10 @@ void Robot::step(double dt, const Hazards& h) {
 SensorState Robot::sensors() const {
   SensorState s;
   s.bumps_drops = static_cast<std::uint8_t>(hazards_.bumps | hazards_.drops);
-  if (hazards_.stall_left) s.overcurrents |= packet::kOvercurrentLeft;
-  if (hazards_.stall_right) s.overcurrents |= packet::kOvercurrentRight;
+  // A held wheel draws the stall current only while its motor is driven against it.
+  const bool enabled = mode_ == OiMode::Safe || mode_ == OiMode::Full;
+  if (hazards_.stall_left && enabled && left_.target_for(left_cmd_) != 0.0) s.overcurrents |= packet::kOvercurrentLeft;
+  if (hazards_.stall_right && enabled && right_.target_for(right_cmd_) != 0.0) s.overcurrents |= packet::kOvercurrentRight;
   return s;
 }
 

@@ -92,8 +92,10 @@ bool moving_at(const std::vector<kerf::test::TruthRow>& truth, double t) {
 }
 
 // One fault: the run stops with `status`, commands zero within three periods of
-// `detectable`, and the wheels are still within 0.5 s of the fault.
-void expect_fault_stop(const std::string& name, const std::string& fault, const std::string& status, double detectable) {
+// `detectable`, and the wheels are still within 0.5 s of `reachable`: the fault, or for a
+// frozen link the moment it thaws, since nothing reaches a robot before that.
+void expect_fault_stop(const std::string& name, const std::string& fault, const std::string& status, double detectable,
+                       double reachable = kFaultAt) {
   const Paths p = paths(name);
   const auto r = run_process(command(p, "--sim-fault " + fault, kFaultTimeScale));
   EXPECT_EQ(r.status, 1) << r.out;
@@ -107,7 +109,7 @@ void expect_fault_stop(const std::string& name, const std::string& fault, const 
   ASSERT_TRUE(moving_at(truth, kFaultAt - 0.1)) << "the robot was not under way when the fault came";
   const double zero = first_zero_command(truth, kFaultAt);
   EXPECT_LE(zero - detectable, kZeroWithin) << "zero commanded at " << zero << " s";
-  EXPECT_LT(fastest_wheel_after(truth, kFaultAt + kStillWithin), kStillSpeed);
+  EXPECT_LT(fastest_wheel_after(truth, reachable + kStillWithin), kStillSpeed);
   const std::string bytes = kerf::test::read_bytes(p.capture);
   ASSERT_GE(bytes.size(), 5u);
   EXPECT_EQ(bytes.substr(bytes.size() - 5), kZeroDrive);
@@ -161,10 +163,15 @@ TEST(RunFaults, PoseJump) { expect_fault_stop("pose_jump", at("pose-jump"), "pos
 
 TEST(RunFaults, WheelStall) { expect_fault_stop("wheel_stall", at("wheel-stall", ":right"), "overcurrent", kFaultAt); }
 
-TEST(RunFaults, SerialFreezeForAQuarterSecond) {
-  // Noticed at T + 0.2 s; the zero waits in the link until the robot thaws at T + 0.25 s,
-  // within three periods of that, and the wheels are still by T + 0.5 s.
-  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.25"), "serial_silent", kFaultAt + kSilentAfter);
+TEST(RunFaults, SerialFreeze) {
+  // Noticed at T + 0.2 s; the zero waits in the link until the robot thaws at T + 0.3 s,
+  // within three periods of the noticing, and the wheels are still 0.5 s after the thaw.
+  // (Measured from the fault instead, a freeze of 0.25 s leaves the motors' 0.05 s lag
+  // 0.24 s to bring 120 mm/s under 1 mm/s, 120 e^-4.8 = 1.0: a coin toss; a shorter one is
+  // too close to the 0.2 s limit to be noticed every time.)
+  constexpr double kFreeze = 0.3;  // s
+  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.3"), "serial_silent", kFaultAt + kSilentAfter,
+                    kFaultAt + kFreeze);
 }
 
 TEST(RunFaults, Bump) { expect_fault_stop("bump", at("bump", ":left"), "bump", kFaultAt); }

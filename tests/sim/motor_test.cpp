@@ -7,6 +7,7 @@
 
 #include "sim/motor.hpp"
 #include "sim/robot.hpp"
+#include "sim/sensor_packets.hpp"
 #include "tests/support/tolerances.hpp"
 
 namespace kerf::sim {
@@ -103,6 +104,24 @@ TEST(SimMotor, StallHoldsTheWheelDead) {
   WheelMotor m(left_wheel());
   run(m, 1.0, 100);
   EXPECT_EQ(m.step(kDt, 100, true, true), 0.0);
+}
+
+// A held wheel reports its overcurrent only while its motor is driven: zero, or a command
+// inside the dead band, draws no stall current.
+TEST(SimMotor, AStalledWheelOvercurrentsOnlyWhenDriven) {
+  Robot robot(SimProfile{}, Pose{});
+  robot.start();
+  robot.safe();
+  Hazards h;
+  h.stall_left = true;
+  robot.step(kDt, h);
+  EXPECT_EQ(robot.sensors().overcurrents, 0);
+  robot.drive_direct(0, 3);  // inside the 5 mm/s dead band
+  robot.step(kDt, h);
+  EXPECT_EQ(robot.sensors().overcurrents, 0);
+  robot.drive_direct(0, 50);
+  robot.step(kDt, h);
+  EXPECT_EQ(robot.sensors().overcurrents, packet::kOvercurrentLeft);
 }
 
 TEST(SimIntegration, ConstantWheelsDriveTheClosedFormCircle) {

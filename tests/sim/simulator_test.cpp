@@ -84,6 +84,7 @@ TEST(SimCore, StreamEvery15MsWithValidFrames) {
   Rig r(setup);
   r.send(kStartSafe);
   r.send({148, 2, 7, 14});
+  r.send({145, 0, 50, 0, 50});  // driven: a held wheel draws its stall current
   r.sim.advance_to(2.0);
   ASSERT_GT(r.rec.serial_out.size(), 100u);
   for (std::size_t i = 1; i < r.rec.serial_t.size(); ++i)
