@@ -20,17 +20,39 @@ std::optional<double> mm_per_named_unit(const std::string& unit) {
   return std::nullopt;
 }
 
+namespace {
+
+std::string end_text(const geometry::OpenEnd& e) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << e.at.x << ", " << e.at.y << ") mm [" << e.origin << "]";
+  return s.str();
+}
+
+}  // namespace
+
+std::string skipped_chain_warning(const geometry::OpenChain& chain) {
+  return "skipped open chain from " + end_text(chain.front) + " to " + end_text(chain.back);
+}
+
 geometry::Outline finish_outline(const std::string& file, std::vector<geometry::Piece> pieces,
-                                 const geometry::Tolerances& tol) {
-  std::vector<geometry::SourceLoop> loops;
-  try {
-    loops = geometry::chain_pieces(std::move(pieces), tol.join);
-  } catch (const geometry::OpenChainError& e) {
-    throw InputError(file, "", e.what());
+                                 const ReadOptions& options, std::vector<std::string>& warnings) {
+  geometry::Chains chains = geometry::chain_pieces_keep_open(std::move(pieces), options.tol.join);
+  if (!chains.open.empty()) {
+    if (options.open_chains == OpenChains::Error)
+      throw InputError(file, "", geometry::open_chain_error(chains.open).what());
+    for (const geometry::OpenChain& c : chains.open) warnings.push_back(skipped_chain_warning(c));
   }
+  return finish_loops(file, std::move(chains.loops), options, warnings);
+}
+
+geometry::Outline finish_loops(const std::string& file, std::vector<geometry::SourceLoop> loops,
+                               const ReadOptions& options, std::vector<std::string>& warnings) {
   if (loops.empty()) throw InputError(file, "", "the drawing has no closed outline to cut");
   try {
-    return geometry::build_outline(std::move(loops), tol);
+    geometry::Resolution r = geometry::resolve_loops(std::move(loops), options.loops, options.tol);
+    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+    return geometry::build_outline(std::move(r.loops), options.tol);
   } catch (const geometry::GeometryError& e) {
     throw InputError(file, "", e.what());
   }

@@ -10,11 +10,16 @@
 #include "formats/input_error.hpp"
 #include "geometry/chain.hpp"
 #include "geometry/outline.hpp"
+#include "geometry/region.hpp"
 #include "geometry/tolerance.hpp"
 
 namespace kerf::formats {
 
 enum class MeshOutline { Section, Silhouette };
+
+// What to do with chains of pieces that do not close: refuse the drawing (a gap in an outline
+// must not pass unseen), or plan the closed loops and warn once per skipped chain.
+enum class OpenChains { Error, Skip };
 
 struct ReadOptions {
   geometry::Tolerances tol;
@@ -25,6 +30,9 @@ struct ReadOptions {
   MeshOutline mesh_outline = MeshOutline::Section;
   // Unit of unitless inputs (meshes; DXF with $INSUNITS 0): "mm", "cm", "m", "in", "ft".
   std::optional<std::string> units;
+  OpenChains open_chains = OpenChains::Error;
+  // The filled region (default) or the loops exactly as drawn (geometry/region.hpp).
+  geometry::LoopMode loops = geometry::LoopMode::Region;
 };
 
 struct Drawing {
@@ -40,9 +48,17 @@ struct Drawing {
 // mm per unit for "mm", "cm", "m", "in", "ft", "pt", "px" (96 per inch); nullopt otherwise.
 std::optional<double> mm_per_named_unit(const std::string& unit);
 
-// The common last step of every reader: chain pieces into loops, build the Outline,
-// and turn geometry errors into InputErrors naming `file`. Empty drawings are errors.
+// The common last step of every reader: chain pieces into loops (open chains as
+// options.open_chains says), then finish_loops. Warnings are appended to `warnings`.
 geometry::Outline finish_outline(const std::string& file, std::vector<geometry::Piece> pieces,
-                                 const geometry::Tolerances& tol);
+                                 const ReadOptions& options, std::vector<std::string>& warnings);
+
+// Resolves loops into the region (options.loops), builds the Outline, and turns geometry
+// errors into InputErrors naming `file`. Empty drawings are errors.
+geometry::Outline finish_loops(const std::string& file, std::vector<geometry::SourceLoop> loops,
+                               const ReadOptions& options, std::vector<std::string>& warnings);
+
+// "skipped open chain from (x, y) mm [origin] to (x, y) mm [origin]".
+std::string skipped_chain_warning(const geometry::OpenChain& chain);
 
 }  // namespace kerf::formats

@@ -10,9 +10,10 @@
 // Layer rule: an entity on layer "0" inside a block takes the layer of the INSERT
 // that places it (recursively); the layer filter applies to that effective layer
 // of each drawn entity, not to the INSERTs themselves.
-// Fit-point-only SPLINEs become a C2 cubic through the fit points (chord-length
-// parameters; end tangents from groups 12/13 if given, else natural ends; periodic
-// when the closed flag is set).
+// Fit-point-only SPLINEs are drawn as CAD programs draw them (geometry/fit_spline.hpp:
+// ezdxf's fit_points_to_cad_cv): cubic, chord-length knots, end tangents from groups 12/13
+// when given, else estimated. With the closed flag the first fit point is appended when
+// the last does not repeat it, so the curve closes.
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
 
@@ -36,6 +37,7 @@
 #include <vector>
 
 #include "formats/readers.hpp"
+#include "geometry/fit_spline.hpp"
 #include "geometry/flatten.hpp"
 
 namespace kerf::formats {
@@ -667,72 +669,6 @@ void append_bulge(Polyline& out, Point a, Point b, double bulge, double tol) {
   out.insert(out.end(), arc.begin() + 1, arc.end());
 }
 
-// Solves a tridiagonal system (sub a, diagonal b, super c) for vector right-hand sides.
-std::vector<Point> solve_tridiagonal(std::vector<double> a, std::vector<double> b,
-                                     std::vector<double> c, std::vector<Point> r) {
-  const size_t n = b.size();
-  for (size_t i = 1; i < n; ++i) {
-    const double m = a[i] / b[i - 1];
-    b[i] -= m * c[i - 1];
-    r[i] = r[i] - m * r[i - 1];
-  }
-  std::vector<Point> x(n);
-  x[n - 1] = (1.0 / b[n - 1]) * r[n - 1];
-  for (size_t i = n - 1; i-- > 0;) x[i] = (1.0 / b[i]) * (r[i] - c[i] * x[i + 1]);
-  return x;
-}
-
-// First derivatives (with respect to chord length) of the C2 cubic through `p`.
-// Open: clamped to unit end tangents when given, natural ends otherwise.
-// Closed: periodic, `p` does not repeat its first point.
-std::vector<Point> cubic_derivatives(const Polyline& p, bool closed, std::optional<Point> d0,
-                                     std::optional<Point> d1) {
-  const size_t n = p.size();
-  const size_t segs = closed ? n : n - 1;
-  std::vector<double> h(segs);
-  for (size_t i = 0; i < segs; ++i) h[i] = g::distance(p[i], p[(i + 1) % n]);
-  std::vector<double> a(n, 0), b(n, 0), c(n, 0);
-  std::vector<Point> r(n);
-  auto interior = [&](size_t i, double hp, double hn, Point pp, Point pn) {
-    a[i] = hn;
-    b[i] = 2 * (hp + hn);
-    c[i] = hp;
-    r[i] = 3.0 * ((hn / hp) * (p[i] - pp) + (hp / hn) * (pn - p[i]));
-  };
-  if (!closed) {
-    for (size_t i = 1; i + 1 < n; ++i) interior(i, h[i - 1], h[i], p[i - 1], p[i + 1]);
-    if (d0) { b[0] = 1; r[0] = *d0; }
-    else { b[0] = 2; c[0] = 1; r[0] = (3.0 / h[0]) * (p[1] - p[0]); }
-    if (d1) { b[n - 1] = 1; r[n - 1] = *d1; }
-    else { a[n - 1] = 1; b[n - 1] = 2; r[n - 1] = (3.0 / h[n - 2]) * (p[n - 1] - p[n - 2]); }
-    return solve_tridiagonal(a, b, c, r);
-  }
-  for (size_t i = 0; i < n; ++i)
-    interior(i, h[(i + n - 1) % n], h[i], p[(i + n - 1) % n], p[(i + 1) % n]);
-  // Cyclic system by Sherman-Morrison: corners a[0] (row 0, column n-1) and
-  // c[n-1] (row n-1, column 0).
-  const double beta = a[0], alpha = c[n - 1], gamma = -b[0];
-  std::vector<double> bb = b;
-  bb[0] = b[0] - gamma;
-  bb[n - 1] = b[n - 1] - alpha * beta / gamma;
-  std::vector<Point> x = solve_tridiagonal(a, bb, c, r);
-  std::vector<Point> u(n, Point{0, 0});
-  u[0] = {gamma, gamma};
-  u[n - 1] = {alpha, alpha};
-  std::vector<Point> z = solve_tridiagonal(a, bb, c, u);
-  // z is the same for both coordinates (u has equal components): use z.x.
-  const double denom = 1 + z[0].x + beta * z[n - 1].x / gamma;
-  const Point fact = (1.0 / denom) * (x[0] + (beta / gamma) * x[n - 1]);
-  for (size_t i = 0; i < n; ++i) x[i] = x[i] - z[i].x * fact;
-  return x;
-}
-
-std::optional<Point> unit(Point v) {
-  const double l = g::norm(v);
-  if (!(l > 0) || !std::isfinite(l)) return std::nullopt;
-  return (1.0 / l) * v;
-}
-
 struct UnitCode {
   int code;
   const char* name;
@@ -990,38 +926,21 @@ class Builder {
 
   Polyline fit_spline(size_t id, const std::string& layer, const Context& ctx, const SplineE& s,
                       double tol) {
-    Polyline p;
-    for (Point q : s.fit)
-      if (p.empty() || !(q == p.back())) p.push_back(q);
+    std::vector<Point> fit = s.fit;
     const bool closed = (s.flags & 1) != 0;
-    if (closed && p.size() > 1 && p.front() == p.back()) p.pop_back();
-    if (p.size() < 2 || (closed && p.size() < 3))
-      fail(id, layer, ctx, "bad spline data: no control points and too few fit points");
+    if (closed && fit.size() > 2 && !(fit.front() == fit.back())) fit.push_back(fit.front());
     note(fitted_, "SPLINE", id);
-    Polyline out{p[0]};
-    if (s.degree == 1) {
-      out = p;
-      if (closed) out.push_back(p[0]);
-      return out;
+    g::CubicBSpline b;
+    try {
+      b = g::cad_fit_spline(fit, s.t0, s.t1);
+    } catch (const std::invalid_argument& e) {
+      fail(id, layer, ctx, std::string("bad spline data: no control points, and ") + e.what());
     }
-    const std::vector<Point> d = cubic_derivatives(p, closed, unit(s.t0), unit(s.t1));
-    const size_t n = p.size();
-    std::vector<std::array<Point, 4>> bez;
-    double estimate = 0;
-    for (size_t i = 0; i < (closed ? n : n - 1); ++i) {
-      const size_t j = (i + 1) % n;
-      const double h = g::distance(p[i], p[j]) / 3;
-      bez.push_back({p[i], p[i] + h * d[i], p[j] - h * d[j], p[j]});
-      const auto& b = bez.back();
-      const double dd = std::max(g::norm(b[0] - 2.0 * b[1] + b[2]), g::norm(b[1] - 2.0 * b[2] + b[3]));
-      estimate += 1 + std::sqrt(0.75 * dd / tol);  // as flatten_cubic counts
-    }
-    budget(id, layer, ctx, estimate);
-    for (const auto& b : bez) {
-      Polyline seg = g::flatten_cubic(b[0], b[1], b[2], b[3], tol);
-      out.insert(out.end(), seg.begin() + 1, seg.end());
-    }
-    return out;
+    double polygon = 0;
+    for (size_t i = 1; i < b.control.size(); ++i) polygon += g::distance(b.control[i - 1], b.control[i]);
+    const double n = static_cast<double>(b.control.size());
+    budget(id, layer, ctx, n + std::sqrt(polygon * kPi * n / tol));
+    return g::flatten_nurbs(3, b.knots, b.control, {}, tol);
   }
 
   void insert(size_t id, const std::string& layer, const Context& ctx) {
@@ -1139,7 +1058,7 @@ class Builder {
     summarize(tilted_, "skipped", ": not parallel to the XY plane");
     summarize(degenerate_, "skipped", ": zero length or fewer than two vertices");
     summarize(flattened3d_, "read", " onto the XY plane, dropping z");
-    summarize(fitted_, "interpolated", ": a C2 cubic through the fit points (no control points)");
+    summarize(fitted_, "interpolated", ": the cubic through the fit points as CAD programs draw it (no control points)");
     if (!filtered_.empty())
       drawing_.warnings.push_back("layer filter skipped " + per_layer(filtered_));
     if (!hidden_.empty())
@@ -1249,7 +1168,7 @@ Drawing read_dxf(const std::string& path, const ReadOptions& options) {
                      "nothing to cut: no LINE, ARC, CIRCLE, ELLIPSE, polyline or SPLINE" +
                          (skipped.empty() ? std::string() : "; skipped " + skipped));
   }
-  drawing.outline = finish_outline(path, std::move(pieces), options.tol);
+  drawing.outline = finish_outline(path, std::move(pieces), options, drawing.warnings);
   return drawing;
 }
 

@@ -8,8 +8,11 @@
 // so slicing at the bottom face still gives that face. Segments are joined through the mesh
 // edge they end on (exact, topological), so big meshes need no geometric search; points on an
 // edge between two coplanar triangles (a quad's diagonal) are dropped, as they lie on a
-// straight run. Chains that do not close (a non-watertight mesh) go to finish_outline, which
-// joins what it can within the join tolerance and reports the open ends.
+// straight run. Chains that do not close (a non-watertight mesh) are joined within the join
+// tolerance; a chain whose ends are within kSectionGapClose of each other is closed with a
+// straight edge (a warning names the gap), and the rest are refused with their ends, or
+// skipped with --open-chains skip. A failed section names the mesh as not watertight when it
+// is not, and suggests the silhouette.
 //
 // Silhouette: the union (CGAL, exact) of the triangles projected onto XY. For a closed,
 // consistently oriented mesh only the triangles facing one way (counter-clockwise in
@@ -279,6 +282,39 @@ bool encloses_area(const Polyline& ring, const geometry::Tolerances& tol) {
 
 // --- section ---------------------------------------------------------------------------
 
+// An open section chain whose ends are this close (mm) is closed with a straight edge: a
+// missing triangle or a crack in a scanned mesh, not a missing wall. Pinned by
+// tests/formats/mesh_reader_test.cpp (SmallGapClosed, NonWatertightSection).
+constexpr double kSectionGapClose = 1.0;
+
+std::string gap_warning(const geometry::OpenChain& c) {
+  return "closed a gap of " + mm(geometry::distance(c.front.at, c.back.at)) + " in the section between (" +
+         num(c.front.at.x) + ", " + num(c.front.at.y) + ") and (" + num(c.back.at.x) + ", " +
+         num(c.back.at.y) + ") mm";
+}
+
+// Chains the section's segments, closes small gaps, and refuses or skips the other open chains.
+geometry::Outline finish_section(const std::string& path, std::vector<Piece> pieces,
+                                 const ReadOptions& options, std::vector<std::string>& warnings) {
+  geometry::Chains chains = geometry::chain_pieces_keep_open(std::move(pieces), options.tol.join);
+  std::vector<geometry::OpenChain> open;
+  for (geometry::OpenChain& c : chains.open) {
+    const bool small = geometry::distance(c.front.at, c.back.at) <= kSectionGapClose && c.points.size() > 2;
+    if (!small) {
+      open.push_back(std::move(c));
+      continue;
+    }
+    warnings.push_back(gap_warning(c));
+    chains.loops.push_back({std::move(c.points), c.front.origin + " (gap closed)"});
+  }
+  if (!open.empty()) {
+    if (options.open_chains == OpenChains::Error)
+      throw InputError(path, "", geometry::open_chain_error(open).what());
+    for (const geometry::OpenChain& c : open) warnings.push_back(skipped_chain_warning(c));
+  }
+  return finish_loops(path, std::move(chains.loops), options, warnings);
+}
+
 struct Section {
   std::vector<Piece> pieces;
   size_t empty_loops = 0;
@@ -526,10 +562,17 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
       pieces.push_back(closed_piece(std::move(rings[i]), "silhouette boundary " + std::to_string(i + 1)));
   }
 
+  const bool section = options.mesh_outline == MeshOutline::Section;
   try {
-    d.outline = finish_outline(path, std::move(pieces), options.tol);
+    d.outline = section ? finish_section(path, std::move(pieces), options, d.warnings)
+                        : finish_outline(path, std::move(pieces), options, d.warnings);
   } catch (const InputError& e) {
-    throw InputError(path, e.where(), what + ": " + e.reason());
+    std::string reason = what + ": " + e.reason();
+    if (section)
+      reason += std::string(closed_and_oriented(soup) ? "" : " (the mesh is not watertight: some edge is not shared by exactly two "
+                                                               "consistently oriented triangles)") +
+                "; --mesh-outline silhouette reads the mesh's outline from above instead";
+    throw InputError(path, e.where(), reason);
   }
   return d;
 }

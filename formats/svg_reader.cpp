@@ -22,8 +22,11 @@
 // images, foreignObject and switch are skipped, and clip-path/mask attributes and <style>
 // sheets ignored, each with one warning per kind and a count: the outline comes from shapes.
 //
-// Each subpath is a loop on its own: closed by Z, or by ending within tol.join of its start;
-// any other open subpath is an error naming the element. Subpaths that draw nothing (a
+// Each subpath is a loop on its own: closed by Z, or by ending within tol.join of its start.
+// A filled element (any fill but none, inherited; SVG's default is black) is a region under
+// its fill-rule: its open subpaths are closed as SVG fills them, and geometry/region.hpp
+// unites the regions of all elements. With fill="none" the subpaths are line art: any open
+// one is an error naming the element (or, with --open-chains skip, a chain to skip). Subpaths that draw nothing (a
 // trailing "m 0 0", "M x y" alone) are skipped with a warning. Curves are flattened in the
 // element's own coordinates to tol.chord divided by the largest stretch of the element's
 // full transform into mm, so the chord error in mm stays within tol.chord even under
@@ -375,6 +378,7 @@ struct Shared {
   std::map<std::string, Tally> skipped;  // warning text -> how often, in a stable order
   std::vector<xmlNode*> use_stack;       // `use` references being expanded
   size_t elements = 0;
+  size_t filled_elements = 0;  // numbers the filled elements' loop groups
   size_t empty_subpaths = 0;
 
   void skip(const std::string& kind, xmlNode* node) {
@@ -408,7 +412,8 @@ class Node {
 
   // Every other element (svgpp::factory::context::on_stack_with_xml_element).
   Node(Node& parent, xmlNode* const& xml)
-      : shared_(parent.shared_), xml_(xml), ctm_(parent.ctm_), invisible_(parent.invisible_) {
+      : shared_(parent.shared_), xml_(xml), ctm_(parent.ctm_), invisible_(parent.invisible_),
+        unfilled_(parent.unfilled_), evenodd_(parent.evenodd_) {
     count();
     const std::string name = local_name(xml_);
     if (name == "text" || name == "image" || name == "foreignObject" || name == "switch")
@@ -453,6 +458,15 @@ class Node {
   void set(svgpp::tag::attribute::mask, svgpp::tag::value::inherit) {}
   template <class... A>
   void set(svgpp::tag::attribute::mask, const A&...) { masked_ = true; }
+
+  // Fill and fill-rule, inherited: whether the element's subpaths are a filled region.
+  void set(svgpp::tag::attribute::fill, svgpp::tag::value::none) { unfilled_ = true; }
+  void set(svgpp::tag::attribute::fill, svgpp::tag::value::inherit) {}
+  template <class... A>
+  void set(svgpp::tag::attribute::fill, const A&...) { unfilled_ = false; }
+  void set(svgpp::tag::attribute::fill_rule, svgpp::tag::value::evenodd) { evenodd_ = true; }
+  void set(svgpp::tag::attribute::fill_rule, svgpp::tag::value::nonzero) { evenodd_ = false; }
+  void set(svgpp::tag::attribute::fill_rule, svgpp::tag::value::inherit) {}
 
   // `use` placement.
   void set(svgpp::tag::attribute::x, double v) { use_x_ = v; }
@@ -583,6 +597,8 @@ class Node {
   bool invisible_ = false;  // visibility, inherited
   bool clipped_ = false;
   bool masked_ = false;
+  bool unfilled_ = false;  // fill="none" (inherited): the subpaths are line art
+  bool evenodd_ = false;   // fill-rule (inherited)
   std::string skip_kind_;
   double use_x_ = 0, use_y_ = 0;
   Point current_;
@@ -604,6 +620,14 @@ void Node::emit() {
   const double local_tol = tol.chord / stretch;
 
   const std::string where = describe(xml_);
+  // A filled element is a region (SVG fills an open subpath as if closed); fill="none" makes
+  // its subpaths line art, nested by depth like a DXF's loops.
+  const bool filled = !unfilled_ && local_name(xml_) != "line" &&  // a line has no inside
+                      shared_->options->loops == geometry::LoopMode::Region;
+  const geometry::Fill fill =
+      !filled ? geometry::Fill::Outline : evenodd_ ? geometry::Fill::EvenOdd : geometry::Fill::NonZero;
+  const int group = filled ? static_cast<int>(shared_->filled_elements++) : -1;
+  const bool skip_open = shared_->options->open_chains == OpenChains::Skip;
   int index = 0;
   for (const Subpath& sp : subpaths_) {
     ++index;
@@ -660,7 +684,11 @@ void Node::emit() {
       continue;
     }
     const double gap = geometry::distance(mm.front(), mm.back());
-    if (!sp.closed && gap > tol.join) {
+    if (!sp.closed && gap > tol.join && !filled && skip_open) {
+      shared_->pieces.push_back({std::move(mm), origin});  // chained, or skipped with a warning
+      continue;
+    }
+    if (!sp.closed && gap > tol.join && !filled) {
       throw InputError(shared_->file, origin,
                        "open subpath: its ends " + fmt(mm.front()) + " and " + fmt(mm.back()) +
                            " mm (user units " + fmt(ctm_.apply(local.front())) + " and " +
@@ -671,7 +699,7 @@ void Node::emit() {
     // Closed: the last point repeats the first, so chaining takes it as a loop on its own.
     if (gap <= tol.join) mm.back() = mm.front();
     else mm.push_back(mm.front());
-    shared_->pieces.push_back({std::move(mm), origin});
+    shared_->pieces.push_back({std::move(mm), origin, fill, group});
   }
 }
 
@@ -703,7 +731,8 @@ using ReferencedElements =
 using ProcessedAttributes = boost::mpl::fold<
     boost::mpl::vector<svgpp::tag::attribute::transform, svgpp::tag::attribute::display,
                        svgpp::tag::attribute::visibility, svgpp::tag::attribute::clip_path,
-                       svgpp::tag::attribute::mask,
+                       svgpp::tag::attribute::mask, svgpp::tag::attribute::fill,
+                       svgpp::tag::attribute::fill_rule,
                        boost::mpl::pair<svgpp::tag::element::use_, svgpp::tag::attribute::x>,
                        boost::mpl::pair<svgpp::tag::element::use_, svgpp::tag::attribute::y>>,
     svgpp::traits::shapes_attributes_by_element,
@@ -985,7 +1014,7 @@ Drawing read_svg(const std::string& path, const ReadOptions& options) {
     if (!skipped.empty()) reason += ")";
     throw InputError(path, describe(root), reason);
   }
-  drawing.outline = finish_outline(path, std::move(shared.pieces), options.tol);
+  drawing.outline = finish_outline(path, std::move(shared.pieces), options, drawing.warnings);
   return drawing;
 }
 

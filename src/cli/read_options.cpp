@@ -14,6 +14,13 @@ void add_reader_options(CLI::App& cmd, ReaderArgs& args) {
       ->check(CLI::IsMember({"section", "silhouette"}))->capture_default_str()->group("Reading");
   cmd.add_option("--units", args.units, "Unit of unitless inputs: mm, cm, m, in, ft")
       ->check(CLI::IsMember({"mm", "cm", "m", "in", "ft"}))->group("Reading");
+  cmd.add_option("--open-chains", args.open_chains,
+                 "Chains that do not close: error (refuse the drawing) or skip (warn, use the closed loops)")
+      ->check(CLI::IsMember({"error", "skip"}))->capture_default_str()->group("Reading");
+  cmd.add_option("--loops", args.loops,
+                 "region: the filled region the drawing shows (crossing loops united, SVG fill-rule); "
+                 "as-drawn: refuse loops that cross or touch")
+      ->check(CLI::IsMember({"region", "as-drawn"}))->capture_default_str()->group("Reading");
 }
 
 formats::ReadOptions to_read_options(const ReaderArgs& args) {
@@ -25,6 +32,8 @@ formats::ReadOptions to_read_options(const ReaderArgs& args) {
   o.mesh_outline = args.mesh_outline == "silhouette" ? formats::MeshOutline::Silhouette
                                                      : formats::MeshOutline::Section;
   o.units = args.units;
+  o.open_chains = args.open_chains == "skip" ? formats::OpenChains::Skip : formats::OpenChains::Error;
+  o.loops = args.loops == "as-drawn" ? geometry::LoopMode::AsDrawn : geometry::LoopMode::Region;
   return o;
 }
 

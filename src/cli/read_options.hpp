@@ -17,6 +17,8 @@ struct ReaderArgs {
   std::optional<double> slice_z;
   std::string mesh_outline = "section";
   std::optional<std::string> units;
+  std::string open_chains = "error";
+  std::string loops = "region";
 };
 
 void add_reader_options(CLI::App& cmd, ReaderArgs& args);

@@ -50,15 +50,31 @@ class EndIndex {
 OpenChainError::OpenChainError(std::vector<OpenEnd> ends)
     : std::runtime_error(describe(ends)), ends_(std::move(ends)) {}
 
+OpenChainError open_chain_error(const std::vector<OpenChain>& open) {
+  std::vector<OpenEnd> ends;
+  for (const OpenChain& c : open) {
+    ends.push_back(c.front);
+    ends.push_back(c.back);
+  }
+  return OpenChainError(std::move(ends));
+}
+
 std::vector<SourceLoop> chain_pieces(std::vector<Piece> pieces, double join_tol) {
-  std::vector<SourceLoop> loops;
+  Chains c = chain_pieces_keep_open(std::move(pieces), join_tol);
+  if (!c.open.empty()) throw open_chain_error(c.open);
+  return std::move(c.loops);
+}
+
+Chains chain_pieces_keep_open(std::vector<Piece> pieces, double join_tol) {
+  Chains result;
+  std::vector<SourceLoop>& loops = result.loops;
   std::vector<size_t> open;  // indices of pieces still to be chained
   for (size_t i = 0; i < pieces.size(); ++i) {
     Polyline& pts = pieces[i].points;
     if (pts.size() < 2) continue;
     if (pts.size() > 2 && distance(pts.front(), pts.back()) <= join_tol) {
       pts.pop_back();
-      loops.push_back({std::move(pts), std::move(pieces[i].origin)});
+      loops.push_back({std::move(pts), std::move(pieces[i].origin), pieces[i].fill, pieces[i].group});
     } else {
       open.push_back(i);
     }
@@ -76,7 +92,6 @@ std::vector<SourceLoop> chain_pieces(std::vector<Piece> pieces, double join_tol)
   }
 
   std::vector<bool> used(open.size(), false);
-  std::vector<OpenEnd> unmatched;
   for (size_t start = 0; start < open.size(); ++start) {
     if (used[start]) continue;
     used[start] = true;
@@ -119,12 +134,11 @@ std::vector<SourceLoop> chain_pieces(std::vector<Piece> pieces, double join_tol)
       if (joined > 1) origin += " and " + std::to_string(joined - 1) + " more";
       loops.push_back({std::move(chain), std::move(origin)});
     } else {
-      unmatched.push_back({chain.front(), front_origin});
-      unmatched.push_back({chain.back(), back_origin});
+      const OpenEnd front{chain.front(), front_origin}, back{chain.back(), back_origin};
+      result.open.push_back({std::move(chain), front, back});
     }
   }
-  if (!unmatched.empty()) throw OpenChainError(std::move(unmatched));
-  return loops;
+  return result;
 }
 
 }  // namespace kerf::geometry

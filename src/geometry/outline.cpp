@@ -39,8 +39,7 @@ BBox Outline::bbox() const {
 }
 
 Outline build_outline(std::vector<SourceLoop> sources, const Tolerances& tol) {
-  // Points closer than this are one point: far below any tolerance a user sets.
-  const double merge_eps = 0.01 * std::min(tol.chord, tol.join);
+  const double merge_eps = geometry::merge_eps(tol);
 
   Outline out;
   out.loops.reserve(sources.size());

@@ -12,4 +12,7 @@ struct Tolerances {
   double max_coordinate = 1e9;
 };
 
+// Points closer than this are one point: far below any tolerance a user sets.
+inline double merge_eps(const Tolerances& tol) { return 0.01 * (tol.chord < tol.join ? tol.chord : tol.join); }
+
 }  // namespace kerf::geometry

@@ -2,3 +2,7 @@
 kerf_test(kerf_cli_test SOURCES cli_test.cpp DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(kerf_cli_test PRIVATE KERF_EXE="$<TARGET_FILE:kerf>")
 add_dependencies(kerf_cli_test kerf)
+
+kerf_test(kerf_loop_rules_cli_test SOURCES loop_rules_cli_test.cpp DEPS)
+target_compile_definitions(kerf_loop_rules_cli_test PRIVATE KERF_EXE="$<TARGET_FILE:kerf>")
+add_dependencies(kerf_loop_rules_cli_test kerf)

@@ -2,3 +2,14 @@ kerf_test(kerf_dxf_test SOURCES dxf_reader_test.cpp DEPS kerf_format_dxf)
 kerf_test(kerf_svg_test SOURCES svg_reader_test.cpp DEPS kerf_format_svg)
 kerf_test(kerf_mesh_test SOURCES mesh_reader_test.cpp DEPS kerf_format_mesh)
 kerf_test(kerf_formats_test SOURCES cross_format_test.cpp DEPS kerf_formats)
+kerf_test(kerf_loop_repair_test SOURCES loop_repair_test.cpp DEPS kerf_formats)
+
+# Fit-point splines against ezdxf's fit_points_to_cad_cv (python3-ezdxf, Debian's python3).
+find_program(KERF_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT KERF_SYSTEM_PYTHON)
+  find_program(KERF_SYSTEM_PYTHON python3)
+endif()
+kerf_test(kerf_fit_spline_test SOURCES fit_spline_test.cpp
+  DEPS kerf_formats kerf_geometry_cgal nlohmann_json::nlohmann_json)
+target_compile_definitions(kerf_fit_spline_test PRIVATE KERF_PYTHON="${KERF_SYSTEM_PYTHON}")
+kerf_test(kerf_region_read_test SOURCES region_read_test.cpp DEPS kerf_formats)

@@ -700,7 +700,6 @@ TEST(DxfWarnings, UnsupportedEntitiesOneLinePerType) {
 TEST(DxfBadInput, ShippedFiles) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
       {"open_chain.dxf", {"open chain", "(0, 300) mm", "(0, 0) mm", "LINE handle"}},
-      {"self_intersecting.dxf", {"intersects itself", "LWPOLYLINE handle", "(200, 200)"}},
       {"truncated.dxf", {"truncated", "without 0/EOF", "ENTITIES"}},
       {"garbage.dxf", {"line 1", "binary data"}},
       {"not_a_dxf.dxf", {"line 1", "group code"}},
@@ -719,6 +718,18 @@ TEST(DxfBadInput, ShippedFiles) {
     EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
     for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << name << ": " << msg;
   }
+}
+
+TEST(DxfBadInput, SelfIntersectingAsDrawn) {
+  // The region rule unites the loop's lobes; --loops as-drawn refuses it as before.
+  ReadOptions as_drawn;
+  as_drawn.loops = kerf::geometry::LoopMode::AsDrawn;
+  const std::string msg = error_of(bad("self_intersecting.dxf"), as_drawn);
+  for (const char* p : {"intersects itself", "LWPOLYLINE handle", "(200, 200)"})
+    EXPECT_NE(msg.find(p), std::string::npos) << msg;
+  const Drawing d = read_dxf(bad("self_intersecting.dxf"), {});
+  EXPECT_FALSE(d.outline.loops.empty());
+  EXPECT_TRUE(has_warning(d, "merged")) << ::testing::PrintToString(d.warnings);
 }
 
 TEST(DxfBadInput, GeneratedFiles) {
@@ -747,7 +758,7 @@ TEST(DxfBadInput, GeneratedFiles) {
       {head + "0\nSPLINE\n5\nAE\n71\n3\n72\n0\n73\n4\n10\n0\n20\n0\n10\n1\n20\n1\n10\n2\n20\n0\n10\n3\n20\n1\n" + tail,
        {"SPLINE handle AE", "bad spline data", "knot count"}},
       {head + "0\nSPLINE\n5\nAF\n71\n3\n72\n0\n73\n0\n74\n1\n11\n0\n21\n0\n" + tail,
-       {"SPLINE handle AF", "too few fit points"}},
+       {"SPLINE handle AF", "needs two distinct points"}},
       {head + "0\nLINE\n5\nB0\n10\nabc\n20\n0\n11\n1\n21\n0\n" + tail,
        {"LINE handle B0", "'abc'", "not a decimal number"}},
       {head + "0\nLINE\n5\nB1\n10\n1e999\n20\n0\n11\n1\n21\n0\n" + tail, {"LINE handle B1", "1e999"}},

@@ -367,9 +367,9 @@ TEST_F(SvgText, ArcsCircleAndEllipse) {
 
 TEST_F(SvgText, BasicShapes) {
   const Drawing d = read_body(
-      R"(<rect id="r" x="0" y="0" width="100" height="60" rx="10" ry="20"/>
+      R"(<g fill="none"><rect id="r" x="0" y="0" width="100" height="60" rx="10" ry="20"/>
          <circle id="c" cx="30" cy="30" r="10"/>
-         <ellipse id="e" cx="70" cy="30" rx="15" ry="8"/>)");
+         <ellipse id="e" cx="70" cy="30" rx="15" ry="8"/></g>)");
   ASSERT_EQ(d.outline.loops.size(), 3u);
   expect_area(loop_of(d, "id=\"r\""), 6000 - (4 - kPi) * 200, "rect rx ry");
   expect_area(loop_of(d, "id=\"c\""), kPi * 100, "circle");
@@ -484,12 +484,15 @@ TEST_F(SvgText, EmptySubpathsAreSkipped) {
 }
 
 TEST_F(SvgText, EachSubpathIsItsOwnLoop) {
-  // A plate with a hole in one path; and a subpath drawn after Z without a new M.
+  // A plate with a hole in one path; and a subpath drawn after Z without a new M: q's second
+  // square starts where its first did and shares an edge with it, so the two touching loops
+  // are united into one (4 x 8).
   const Drawing d = read_body(
-      R"(<path id="p" d="M 0 0 H 90 V 90 H 0 Z M 30 30 V 60 H 60 V 30 Z"/>
-         <path id="q" d="M 95 0 h 4 v 4 h -4 z l 0 -4 h 4 v 4 z"/>)");
-  ASSERT_EQ(d.outline.loops.size(), 4u);
-  EXPECT_EQ(d.outline.parts.size(), 3u);
+      R"(<path id="p" fill="none" d="M 0 0 H 90 V 90 H 0 Z M 30 30 V 60 H 60 V 30 Z"/>
+         <path id="q" style="fill:none" d="M 95 0 h 4 v 4 h -4 z l 0 -4 h 4 v 4 z"/>)");
+  ASSERT_EQ(d.outline.loops.size(), 3u);
+  EXPECT_EQ(d.outline.parts.size(), 2u);
+  EXPECT_NEAR(area(loop_of(d, "id=\"q\"")), 32, 1e-9);
   EXPECT_TRUE(loop_of(d, "id=\"p\"> at line 3, subpath 2").is_hole());
 }
 
@@ -561,6 +564,7 @@ TEST_F(SvgText, UnknownCssAndAttributesAreIgnored) {
 struct BadCase {
   const char* file;
   std::vector<const char*> needles;
+  bool as_drawn = false;  // an error only with --loops as-drawn: the region rule reads it
 };
 
 TEST(SvgBadInput, Files) {
@@ -571,8 +575,8 @@ TEST(SvgBadInput, Files) {
       {"random_root.svg", {"<drawing> at line 2", "not an SVG file"}},
       {"garbage.svg", {"not well-formed XML", "line 1"}},
       {"open_subpath.svg", {"<path id=\"open-one\"> at line 4", "open subpath", "(20, -100)",
-                            "(120, -150)"}},
-      {"self_intersecting.svg", {"<path id=\"bowtie\"> at line 3", "intersects itself"}},
+                            "(120, -150)"}, true},
+      {"self_intersecting.svg", {"<path id=\"bowtie\"> at line 3", "intersects itself"}, true},
       {"malformed_path.svg", {"<path id=\"broken\"> at line 4", "invalid d", "L 20 x 30"}},
       {"nan_coordinate.svg", {"<path> at line 3", "invalid d", "NaN"}},
       {"absurd_coordinate.svg", {"<path id=\"far\"> at line 3", "beyond"}},
@@ -583,8 +587,10 @@ TEST(SvgBadInput, Files) {
     const std::string path = bad(c.file);
     testing::internal::CaptureStderr();
     testing::internal::CaptureStdout();
+    ReadOptions options;
+    if (c.as_drawn) options.loops = geometry::LoopMode::AsDrawn;
     try {
-      read(path);
+      read_svg(path, options);
       ADD_FAILURE() << c.file << " was read";
     } catch (const InputError& e) {
       const std::string msg = e.what();
@@ -603,7 +609,7 @@ TEST_F(SvgText, BadElements) {
       // Inkscape style, one attribute a line: the line named is the one with "<path".
       {"<g>\n<path\n   style=\"fill:none\"\n   d=\"m 0,0 h 10\"\n   id=\"multi\" /></g>",
        {"<path id=\"multi\"> at line 4", "open subpath"}},
-      {R"(<polyline points="0,0 10,0 10,10"/>)", {"<polyline> at line 3", "open subpath"}},
+      {R"(<polyline fill="none" points="0,0 10,0 10,10"/>)", {"<polyline> at line 3", "open subpath"}},
       {R"(<rect width="10"/>)", {"<rect> at line 3", "required attribute \"height\" is missing"}},
       {R"(<circle r="-5"/>)", {"<circle>", "\"r\" is negative"}},
       {R"~(<rect width="10" height="10" transform="rotate(oops)"/>)~", {"<rect>", "invalid transform"}},
@@ -614,8 +620,6 @@ TEST_F(SvgText, BadElements) {
       {R"(<g id="loop"><use xlink:href="#loop"/></g>)", {"<use>", "which contains it"}},
       {R"(<defs><g id="a"><use xlink:href="#b"/></g><g id="b"><use xlink:href="#a"/></g></defs><use xlink:href="#a"/>)",
        {"<use>", "cycle"}},
-      {R"(<path id="p1" d="M 0 0 H 50 V 50 H 0 Z"/><path id="p2" d="M 25 25 H 75 V 75 H 25 Z"/>)",
-       {"p1", "p2", "crosses"}},
   };
   for (const auto& [body, needles] : cases) {
     const std::string msg = error_of(body);

@@ -6,16 +6,11 @@
 #include <limits>
 
 #include "geometry/ring.hpp"
+#include "tests/support/rect.hpp"
 
 using namespace kerf::geometry;
 
-namespace {
-Polyline rect(double x0, double y0, double x1, double y1, bool ccw = true) {
-  Polyline r{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  if (!ccw) std::reverse(r.begin(), r.end());
-  return r;
-}
-}  // namespace
+using kerf::test::rect;
 
 TEST(Outline, NestsAndOrientsByDepth) {
   // Plate with two holes, and an island inside the first hole; all drawn clockwise.

@@ -1,4 +1,4 @@
-// Winding-number cleanup of raw offset curves with an exact CGAL arrangement.
+// Region boundaries by winding number over an exact CGAL arrangement (winding.hpp).
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -10,7 +10,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "geometry/offset.hpp"
+#include "geometry/cgal/winding.hpp"
 
 namespace kerf::geometry::cgal {
 namespace {
@@ -36,9 +36,22 @@ using Dcel = CGAL::Arr_face_extended_dcel<Traits, int>;
 using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
 constexpr int kUnset = std::numeric_limits<int>::min();
 
+bool inside_by(WindingRule rule, int w) {
+  switch (rule) {
+    case WindingRule::Positive: return w >= 1;
+    case WindingRule::NonZero: return w != 0;
+    case WindingRule::EvenOdd: return w % 2 != 0;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<WindingLoop> positive_winding_boundary(const std::vector<Polyline>& rings) {
+  return winding_boundary(rings, WindingRule::Positive);
+}
+
+std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule) {
   std::vector<Traits::Curve_2> curves;
   for (size_t r = 0; r < rings.size(); ++r) {
     const Polyline& ring = rings[r];
@@ -80,7 +93,7 @@ std::vector<WindingLoop> positive_winding_boundary(const std::vector<Polyline>& 
     for (auto c = f->inner_ccbs_begin(); c != f->inner_ccbs_end(); ++c) visit_ccb(*c, w);
   }
 
-  auto inside = [](Arrangement::Face_handle f) { return f->data() >= 1; };
+  auto inside = [rule](Arrangement::Face_handle f) { return inside_by(rule, f->data()); };
   auto on_boundary = [&](Arrangement::Halfedge_handle h) {
     return inside(h->face()) && !inside(h->twin()->face());
   };

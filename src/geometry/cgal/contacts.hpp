@@ -1,0 +1,30 @@
+// Which closed rings cross, overlap or touch one another or themselves: every such pair, not
+// only the first (cgal/crossings.hpp stops at the first point, for validation). Exact
+// predicates on the double coordinates, candidate edges from CGAL's box intersection.
+// Not here: what to do about a contact (geometry/region.hpp decides).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "geometry/types.hpp"
+
+namespace kerf::geometry::cgal {
+
+struct Contacts {
+  // Ring r meets itself other than at the vertex two consecutive edges share.
+  std::vector<bool> self;
+  // Pairs (a, b), a < b, of rings that meet; each pair once, with a point where they meet.
+  struct Pair {
+    size_t a = 0;
+    size_t b = 0;
+    Point at;
+  };
+  std::vector<Pair> pairs;
+  std::vector<Point> self_at;  // a point of each self-contact (meaningful where self[r])
+};
+
+// Rings are closed (the first point is not repeated) and have no zero-length edges.
+Contacts find_contacts(const std::vector<Polyline>& rings);
+
+}  // namespace kerf::geometry::cgal

@@ -1,0 +1,28 @@
+// The boundary of the region that a winding-number rule picks out of closed rings, through an
+// exact CGAL arrangement of the rings' edges. Plain types in and out, no CGAL headers.
+// Not here: deciding which rings to pass (geometry/region.hpp does that for drawings,
+// geometry/offset.hpp for raw offset curves).
+#pragma once
+
+#include <vector>
+
+#include "geometry/offset.hpp"
+#include "geometry/types.hpp"
+
+namespace kerf::geometry::cgal {
+
+// Which winding numbers w (as the rings run, counter-clockwise counts +1) are inside.
+enum class WindingRule {
+  Positive,  // w >= 1: the union of counter-clockwise rings
+  NonZero,   // w != 0: SVG fill-rule="nonzero"
+  EvenOdd,   // w odd: SVG fill-rule="evenodd", and nesting depth for rings that do not cross
+};
+
+// Every boundary loop of the region, with the region on its left (outer boundaries
+// counter-clockwise, holes clockwise). Vertices are the rings' own vertices plus the exact
+// crossing points rounded to double; collinear vertices are kept. Edges where the region is
+// on both sides or on neither (spikes, overlapping edges that cancel) vanish. Where the region
+// touches itself at a point, that vertex appears in two loops (or twice in one).
+std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule);
+
+}  // namespace kerf::geometry::cgal
