@@ -13,3 +13,13 @@ kerf_test(kerf_fit_spline_test SOURCES fit_spline_test.cpp
   DEPS kerf_formats kerf_geometry_cgal nlohmann_json::nlohmann_json)
 target_compile_definitions(kerf_fit_spline_test PRIVATE KERF_PYTHON="${KERF_SYSTEM_PYTHON}")
 kerf_test(kerf_region_read_test SOURCES region_read_test.cpp DEPS kerf_formats)
+
+# The filled region's area against shapely's unary_union (python3-shapely, scripts/deps --test);
+# exit 77 (skipped) without it.
+if(KERF_SYSTEM_PYTHON)
+  add_test(NAME kerf_region_area_oracle
+           COMMAND ${KERF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/region_area_oracle.py
+                   $<TARGET_FILE:kerf> ${PROJECT_BINARY_DIR}/region_area_oracle
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kerf_region_area_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
