@@ -54,8 +54,12 @@ class SSolver {
   std::optional<Candidate> first_feasible(std::vector<Candidate>& cands, size_t max_tries) const;
   void dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const;
   std::optional<Candidate> pass_candidate(double s, int dir);
+  std::vector<Candidate> arcs_to(size_t i) const;
   std::vector<Candidate> candidates_for(size_t i);
+  // Tangent points of passes are tried this far apart (mm).
+  double pass_stride() const { return std::max(1.0, in_.step / 2.0); }
   void reach_corners();
+  void set_cover();
   void cover_the_rest();
   Branch build(size_t ci) const;
 
@@ -162,8 +166,7 @@ std::optional<SSolver::Candidate> SSolver::pass_candidate(double s, int dir) {
 
 // Candidates for fine point i: the shortest tangent arcs from the origins, and the passes
 // whose tangent point is near enough that the circle may still cut point i.
-std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
-  const Curve& curve = *in_.curve;
+std::vector<SSolver::Candidate> SSolver::arcs_to(size_t i) const {
   const Point q = fine_[i];
   std::vector<Candidate> cands;
   for (size_t oi = 0; oi < origins_.size(); ++oi) {
@@ -172,8 +175,14 @@ std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
   }
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
   if (cands.size() > tuning::kMaxArcCandidates) cands.resize(tuning::kMaxArcCandidates);
+  return cands;
+}
+
+std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
+  const Curve& curve = *in_.curve;
+  std::vector<Candidate> cands = arcs_to(i);
   const double s_i = s_of(i);
-  const double pass_stride = std::max(1.0, in_.step / 2.0);
+  const double pass_stride = this->pass_stride();
   const double window = tuning::kPassSearchRmin * cfg_.rmin;
   for (double s = std::max(0.0, s_i - s_begin_ - window); s <= std::min(s_len_, s_i - s_begin_ + window);
        s += pass_stride) {
@@ -195,7 +204,48 @@ void SSolver::reach_corners() {
     const double bisector = sm.theta_in + 0.5 * std::remainder(sm.theta_out + kPi - sm.theta_in, 2 * kPi);
     std::vector<Candidate> cands;
     dubins_from_origins({sm.p, bisector}, cands, INFINITY);
-    if (auto c = first_feasible(cands, cands.size())) choose(*c);
+    if (auto c = first_feasible(cands, cands.size())) {
+        choose(*c);
+    }
+  }
+}
+
+// Then a greedy set cover over every pass of the run at once, not from where the run
+// starts: each pass with the fine points it covers; repeatedly the one that cuts the most
+// new curve per mm of travel (out and back, plus the stop), while it cuts at least a
+// saw-tooth pitch of new curve. Passes cut stretches, so the order they are taken in
+// decides most of the travel; single arcs, which cut about a millimetre each, are left to
+// the sweep (cover_the_rest), which fills what is left.
+void SSolver::set_cover() {
+  struct Option {
+    Candidate c;
+    std::vector<size_t> cov;
+    double cost;
+  };
+  std::vector<Option> pool;
+  for (double s = 0.0; s <= s_len_; s += pass_stride())
+    for (int dir : {1, -1})
+      if (auto c = pass_candidate(s_begin_ + s, dir)) {
+        std::vector<size_t> cov = covered_by(path_points(c->legs));
+        const double cost = 2.0 * c->length + stop_cost_;
+        if (!cov.empty()) pool.push_back({std::move(*c), std::move(cov), cost});
+      }
+  const size_t min_gain = std::max<size_t>(1, static_cast<size_t>(std::ceil(branch_pitch_ / fine_step_)));
+  for (;;) {
+    const Option* best = nullptr;
+    double best_score = 0.0;
+    for (const Option& o : pool) {
+      size_t gain = 0;
+      for (size_t j : o.cov) gain += done_[j] ? 0 : 1;
+      if (gain < min_gain) continue;
+      const double score = static_cast<double>(gain) / o.cost;
+      if (score > best_score) {
+        best_score = score;
+        best = &o;
+      }
+    }
+    if (!best) break;
+    choose(best->c);
   }
 }
 
@@ -226,8 +276,12 @@ void SSolver::cover_the_rest() {
       }
     }
     if (!best) continue;
+    // A gap shorter than a pitch between stretches already cut is finished, not skipped.
+    size_t gap = 0;
+    while (i + gap <= steps_ && !done_[i + gap]) ++gap;
+    const bool short_gap = i + gap <= steps_ && static_cast<double>(gap) * fine_step_ < branch_pitch_;
     choose(*best);
-    if (static_cast<double>(best_gain) * fine_step_ < branch_pitch_) {
+    if (!short_gap && static_cast<double>(best_gain) * fine_step_ < branch_pitch_) {
       const size_t skip = static_cast<size_t>(branch_pitch_ / fine_step_);
       for (size_t j = i; j <= std::min(steps_, i + skip); ++j) done_[j] = true;
     }
@@ -243,6 +297,7 @@ Branch SSolver::build(size_t ci) const {
 
 std::vector<AnchoredBranch> SSolver::solve() {
   reach_corners();
+  set_cover();
   cover_the_rest();
   std::vector<AnchoredBranch> out;
   for (size_t ci = 0; ci < chosen_.size(); ++ci)

@@ -21,3 +21,6 @@ kerf_test(kerf_coverage_test SOURCES coverage_test.cpp DEPS kerf_planner)
 
 # Each section solver on small hand-made curves.
 kerf_test(kerf_solvers_test SOURCES solvers_test.cpp DEPS kerf_planner)
+
+# The paper's cardioid drawn 20 ways: complete, the cusp tip reached, travel within 1 %.
+kerf_test(kerf_cardioid_test SOURCES cardioid_test.cpp DEPS kerf_planner kerf_timing kerf_check)

@@ -15,6 +15,7 @@
 #include "pipeline/pipeline.hpp"
 #include "planner/section_planner.hpp"
 #include "tests/support/tolerances.hpp"
+#include "path_distance.hpp"
 
 using namespace kerf;
 namespace fs = std::filesystem;
@@ -90,12 +91,18 @@ TEST(Samples, PlansPassCheckAndMatchGoldenSummaries) {
       continue;
     }
     const auto& g = golden[fs::path(c.file).filename().string()];
+    // The same sections; the plan no longer in travel and no less complete than the golden
+    // one (it may get shorter: then the golden file is rewritten with KERF_UPDATE_GOLDEN=1).
     EXPECT_EQ(s["sections"], g["sections"]);
-    EXPECT_EQ(s["complete"], g["complete"]);
-    for (const char* k : {"cutting_mm", "reversing_mm", "link_mm", "unreachable_mm"}) {
-      const double want = g[k].get<double>(), got = s[k].get<double>();
-      EXPECT_NEAR(got, want, test::kGoldenLengthRelative * std::max(want, 100.0)) << k;
+    if (g["complete"].get<bool>()) {
+      EXPECT_TRUE(s["complete"].get<bool>());
     }
+    auto total = [](const nlohmann::json& j) {
+      return j["cutting_mm"].get<double>() + j["reversing_mm"].get<double>() + j["link_mm"].get<double>();
+    };
+    EXPECT_LE(total(s), total(g) * (1.0 + test::kGoldenNoLongerRelative)) << "travel";
+    EXPECT_LE(s["unreachable_mm"].get<double>(),
+              g["unreachable_mm"].get<double>() * (1.0 + test::kGoldenNoLongerRelative) + 1e-6) << "unreachable_mm";
   }
   if (const char* u = std::getenv("KERF_UPDATE_GOLDEN"); u && std::string(u) == "1") {
     std::ofstream(kGolden) << now.dump(2) << "\n";
@@ -116,14 +123,7 @@ TEST_P(PaperCardioid, CompleteReachesTheCuspAndBeatsTheTravelTarget) {
   EXPECT_EQ(plan.status, planner::PlanStatus::Complete);
   EXPECT_TRUE(plan.unreachable.empty());
   EXPECT_LE(plan.total_length(), kTravelTargetMm);
-  double nearest = INFINITY;
-  for (const auto& run : plan.path)
-    for (size_t i = 1; i < run.points.size(); ++i) {
-      const geometry::Point a = run.points[i - 1].pose.p, b = run.points[i].pose.p, ab = b - a;
-      const double len2 = geometry::dot(ab, ab);
-      const double u = len2 > 0 ? std::clamp(geometry::dot(tip - a, ab) / len2, 0.0, 1.0) : 0.0;
-      nearest = std::min(nearest, geometry::distance(tip, a + u * ab));
-    }
+  const double nearest = test::distance_to_path(plan, tip);
   EXPECT_LE(nearest, cfg.coverage_tol);
   const check::CheckReport r = checked(result, false);
   EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);

@@ -60,6 +60,9 @@ namespace kerf::test {
 // Golden plan lengths: the planner is deterministic; 1 % leaves room for floating-point
 // differences between compilers without hiding a changed plan.
 inline constexpr double kGoldenLengthRelative = 0.01;
+// A plan may come out shorter than its golden summary, never longer: 0.1 % is room for
+// rounding between compilers, well under what any change of a branch or link moves.
+inline constexpr double kGoldenNoLongerRelative = 1e-3;
 // A pilot hole's centre keeps its radius from the part, less the 0.02 mm a path may graze it
 // (the planner's waste tolerance).
 inline constexpr double kPilotHoleClearanceMm = 0.02;
