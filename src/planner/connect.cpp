@@ -41,9 +41,7 @@ Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const Con
 }  // namespace
 
 std::vector<DubinsPath> dubins_words_by_length(const Pose& from, const Pose& to, double rho) {
-  std::vector<DubinsPath> out;
-  for (DubinsWord w : kAllDubinsWords)
-    if (auto p = dubins_path(from, to, rho, w)) out.push_back(*p);
+  std::vector<DubinsPath> out = all_dubins_paths(from, to, rho);
   std::sort(out.begin(), out.end(), [](const DubinsPath& x, const DubinsPath& y) { return x.length < y.length; });
   return out;
 }

@@ -271,7 +271,8 @@ Point arc_offset(double sigma, double rho, double s0, double c0, double s1, doub
 // The path from its word and normalized lengths. The heading's sine and cosine are carried
 // from one segment to the next, so each segment costs one sincos; pose_at(segment, length)
 // reproduces every end exactly.
-DubinsPath build(Pose from, double rho, DubinsWord word, const Tpq& w) {
+// sn0, cs0: sin and cos of from.theta, shared by callers that build several words.
+DubinsPath build(Pose from, double rho, DubinsWord word, const Tpq& w, double sn0, double cs0) {
   const std::string_view letters = to_string(word);
   DubinsPath path;
   path.start = from;
@@ -279,7 +280,7 @@ DubinsPath build(Pose from, double rho, DubinsWord word, const Tpq& w) {
   path.word = word;
   const double normalized[3] = {w.t, w.p, w.q};
   Pose at = from;
-  double sn = std::sin(from.theta), cs = std::cos(from.theta);
+  double sn = sn0, cs = cs0;
   for (std::size_t i = 0; i < 3; ++i) {
     DubinsSegment& seg = path.segments[i];
     seg.kind = kind_of(letters[i]);
@@ -357,12 +358,24 @@ Pose pose_at(const DubinsSegment& segment, double u) {
 std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord word) {
   const Tpq w = solve(to_local(from, to, rho), word);
   if (!w.ok) return std::nullopt;
-  return build(from, rho, word, w);
+  return build(from, rho, word, w, std::sin(from.theta), std::cos(from.theta));
+}
+
+std::vector<DubinsPath> all_dubins_paths(Pose from, Pose to, double rho) {
+  const Local g = to_local(from, to, rho);
+  const double sn = std::sin(from.theta), cs = std::cos(from.theta);
+  std::vector<DubinsPath> out;
+  out.reserve(kAllDubinsWords.size());
+  for (const DubinsWord word : kAllDubinsWords) {
+    const Tpq w = solve(g, word);
+    if (w.ok) out.push_back(build(from, rho, word, w, sn, cs));
+  }
+  return out;
 }
 
 DubinsPath shortest_dubins(Pose from, Pose to, double rho) {
   const BestWord best = shortest_word(to_local(from, to, rho));  // LSL always exists
-  return build(from, rho, best.word, best.w);
+  return build(from, rho, best.word, best.w, std::sin(from.theta), std::cos(from.theta));
 }
 
 double shortest_dubins_length(Pose from, Pose to, double rho) {

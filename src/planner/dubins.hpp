@@ -69,6 +69,9 @@ double shortest_dubins_length(Pose from, Pose to, double rho);
 // The shortest path of one word, or nullopt if that word cannot connect the poses.
 // For RLR/LRL both circle placements are considered and the shorter is returned.
 std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord word);
+// Every word that connects the poses, in kAllDubinsWords order: the same paths as calling
+// dubins_path for each word, at about half the cost (one change of frame for all six).
+std::vector<DubinsPath> all_dubins_paths(Pose from, Pose to, double rho);
 
 // Pose at arc length s along the path (s clamped to [0, length]); heading unwrapped from
 // path.start.theta.

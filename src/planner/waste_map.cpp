@@ -84,9 +84,27 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
   return depth(a) <= tol_ && depth(b) <= tol_;
 }
 
+// A point in waste at clearance c has no boundary within c: every chord with both ends
+// inside that disc lies in waste (the disc is convex), so one nearest-edge query passes a
+// whole run of chords, and the exact segment test is left for chords near the boundary.
+// The same answer as testing every chord; far fewer queries on paths through open waste
+// (docs/performance.md). kClearanceShrink keeps the disc inside the query's rounding.
+constexpr double kClearanceShrink = 1.0 - 1e-9;
+
 bool WasteMap::polyline_in_waste(const std::vector<Point>& pts) const {
-  for (size_t i = 1; i < pts.size(); ++i)
-    if (!segment_in_waste(pts[i - 1], pts[i])) return false;
+  size_t i = 1;
+  while (i < pts.size()) {
+    const Point from = pts[i - 1];
+    const double r = -depth(from) * kClearanceShrink;
+    size_t j = i;
+    while (r > 0 && j < pts.size() && geometry::distance(from, pts[j]) < r) ++j;
+    if (j > i) {
+      i = j;  // chords up to pts[j - 1] are in the disc; go on from pts[j - 1]
+      continue;
+    }
+    if (!segment_in_waste(from, pts[i])) return false;
+    ++i;
+  }
   return true;
 }
 

@@ -61,7 +61,8 @@ def json_line(text):
 
 
 def slope(points):
-    """Least-squares slope of log t against log n over points [(n, t)] with n >= 10^4."""
+    """Least-squares slope of log t against log n over points [(n, t)] with n >= 10^4
+    (CPU seconds: steadier than wall time on a shared machine)."""
     pts = [(math.log10(n), math.log10(t)) for n, t in points if n >= 10000 and t and t > 0]
     if len(pts) < 2:
         return None
@@ -90,13 +91,14 @@ def planner_scale(scale_exe, sizes, kinds):
                 r = json_line(out)
                 r["requested"] = n
                 rows.append(r)
-                print(f"  {stage:8} {kind:7} {r['vertices']:>8}  {r['seconds'] * 1e3:10.1f} ms  "
+                print(f"  {stage:8} {kind:7} {r['vertices']:>8}  {r['seconds'] * 1e3:10.1f} ms "
+                      f"(CPU {r['cpu_seconds'] * 1e3:9.1f} ms)  "
                       f"peak {r['peak_mb']:7.1f} MB  sections {r['sections']:5}  {r['status']}"
                       f"  (build_outline {r['outline_seconds'] * 1e3:.0f} ms)", flush=True)
     slopes = {}
     for stage in ["closure", "plan"]:
         for kind in kinds:
-            s = slope([(r["vertices"], r["seconds"]) for r in rows
+            s = slope([(r["vertices"], r["cpu_seconds"]) for r in rows
                        if r["stage"] == stage and r["kind"] == kind and r.get("seconds")])
             slopes[f"{stage}/{kind}"] = s
     return rows, slopes
@@ -150,7 +152,8 @@ def readers(scale_exe, kerf_exe, tmp):
                 continue
             r = json_line(out)
             row = {"format": fmt, "kind": kind, "vertices": r["vertices"], "mb": mb,
-                   "kerf_s": r["seconds"], "kerf_mb_s": mb / r["seconds"], "kerf_peak_mb": r["peak_mb"]}
+                   "kerf_s": r["seconds"], "kerf_cpu_s": r["cpu_seconds"], "kerf_mb_s": mb / r["seconds"],
+                   "kerf_peak_mb": r["peak_mb"]}
             if fmt == "dxf":
                 peer, t = "ezdxf.readfile", python_peer(PEER_DXF, path)
             elif fmt == "svg":
@@ -213,7 +216,7 @@ def plot(rows, path):
     for i, kind in enumerate(KINDS):
         colour = f"C{i}"
         for stage, style in (("plan", "-o"), ("closure", "--s")):
-            pts = sorted((r["vertices"], r["seconds"], r["peak_mb"]) for r in rows
+            pts = sorted((r["vertices"], r["cpu_seconds"], r["peak_mb"]) for r in rows
                          if r["kind"] == kind and r["stage"] == stage and r.get("seconds"))
             if not pts:
                 continue
@@ -224,7 +227,7 @@ def plot(rows, path):
     ns = [1e3, 1e6]
     ax_t.loglog(ns, [1e-3 * n / 1e3 for n in ns], ":", color="grey", label="slope 1")
     ax_t.set_xlabel("vertices")
-    ax_t.set_ylabel("seconds (fastest run)")
+    ax_t.set_ylabel("CPU seconds (fastest run)")
     ax_t.set_title("Time: whole planner (solid), closure (dashed)")
     ax_t.legend(fontsize=7, ncol=2)
     ax_m.set_xlabel("vertices")

@@ -7,7 +7,7 @@
 //   kerf_scale write svg|dxf|stl KIND N FILE
 //   kerf_scale read FILE               formats::read_drawing, as kerf plan calls it
 // Prints one JSON object. Times are the fastest of as many runs as fit in kMinSeconds (at
-// least one), on the steady clock; peak_mb is the process's peak resident set, input_mb the
+// least one), wall (steady clock) and CPU (getrusage, user + system); peak_mb is the process's peak resident set, input_mb the
 // peak before the measured stage began (the generated drawing, libraries).
 #include <sys/resource.h>
 
@@ -40,13 +40,28 @@ double peak_mb() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
 
-double fastest(const std::function<void()>& run) {
-  double best = 1e300, total = 0.0;
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto sec = [](timeval t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
+// Wall and CPU seconds of the fastest run: on a shared machine CPU time is the steadier one.
+struct Timing {
+  double wall = 1e300, cpu = 1e300;
+};
+
+Timing fastest(const std::function<void()>& run) {
+  Timing best;
+  double total = 0.0;
   for (int i = 0; i < kMaxRuns && (i == 0 || total < kMinSeconds); ++i) {
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     run();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, s);
+    best.wall = std::min(best.wall, s);
+    best.cpu = std::min(best.cpu, cpu_seconds() - c0);
     total += s;
   }
   return best;
@@ -73,12 +88,12 @@ int shape_stage(const std::string& stage, ShapeKind kind, std::size_t n) {
   const double before = peak_mb();
   const auto loops = kerf::bench::make_loops(kind, n);
   kerf::geometry::Outline outline;
-  const double outline_seconds = fastest([&] { outline = kerf::geometry::build_outline(loops, {}); });
+  const double outline_seconds = fastest([&] { outline = kerf::geometry::build_outline(loops, {}); }).wall;
   const double input = peak_mb();
   const kerf::planner::PlannerConfig cfg;
   std::size_t sections = 0;
   std::string status = "complete";
-  double seconds = 0.0;
+  Timing seconds;
   if (stage == "closure") {
     seconds = fastest([&] { sections = closure(outline, cfg); });
   } else {
@@ -91,9 +106,9 @@ int shape_stage(const std::string& stage, ShapeKind kind, std::size_t n) {
   }
   std::printf(
       "{\"stage\": \"%s\", \"kind\": \"%s\", \"vertices\": %zu, \"loops\": %zu, \"sections\": %zu, "
-      "\"status\": \"%s\", \"seconds\": %.6f, \"outline_seconds\": %.6f, \"peak_mb\": %.1f, \"input_mb\": %.1f, \"start_mb\": %.1f}\n",
+      "\"status\": \"%s\", \"seconds\": %.6f, \"cpu_seconds\": %.6f, \"outline_seconds\": %.6f, \"peak_mb\": %.1f, \"input_mb\": %.1f, \"start_mb\": %.1f}\n",
       stage.c_str(), std::string(kerf::bench::to_string(kind)).c_str(), vertices(outline),
-      outline.loops.size(), sections, status.c_str(), seconds, outline_seconds, peak_mb(), input, before);
+      outline.loops.size(), sections, status.c_str(), seconds.wall, seconds.cpu, outline_seconds, peak_mb(), input, before);
   return 0;
 }
 
@@ -108,14 +123,14 @@ int write(const std::string& format, ShapeKind kind, std::size_t n, const std::s
 
 int read(const std::string& file) {
   std::size_t loops = 0, points = 0;
-  const double seconds = fastest([&] {
+  const Timing seconds = fastest([&] {
     const kerf::formats::Drawing d = kerf::formats::read_drawing(file, kerf::formats::ReadOptions{});
     loops = d.outline.loops.size();
     points = vertices(d.outline);
   });
   std::printf("{\"stage\": \"read\", \"file\": \"%s\", \"loops\": %zu, \"vertices\": %zu, "
-              "\"seconds\": %.6f, \"peak_mb\": %.1f}\n",
-              file.c_str(), loops, points, seconds, peak_mb());
+              "\"seconds\": %.6f, \"cpu_seconds\": %.6f, \"peak_mb\": %.1f}\n",
+              file.c_str(), loops, points, seconds.wall, seconds.cpu, peak_mb());
   return 0;
 }
 

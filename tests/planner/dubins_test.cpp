@@ -214,6 +214,27 @@ TEST(Dubins, ShortestEqualsBruteForceAtTheTolerances) {
   }
 }
 
+TEST(Dubins, AllPathsAreThoseOfEachWord) {
+  for (const Query& q : random_queries(5000, 9)) {
+    const std::vector<DubinsPath> all = all_dubins_paths(q.from, q.to, q.rho);
+    std::size_t k = 0;
+    for (const DubinsWord w : kAllDubinsWords) {
+      const auto one = dubins_path(q.from, q.to, q.rho, w);
+      if (!one) continue;
+      ASSERT_LT(k, all.size());
+      const DubinsPath& p = all[k++];
+      ASSERT_EQ(p.word, w);
+      ASSERT_EQ(p.length, one->length);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_EQ(p.segments[i].end.p, one->segments[i].end.p);
+        ASSERT_EQ(p.segments[i].end.theta, one->segments[i].end.theta);
+        ASSERT_EQ(p.segments[i].centre, one->segments[i].centre);
+      }
+    }
+    ASSERT_EQ(k, all.size());
+  }
+}
+
 TEST(Dubins, RigidMotionAndScaleInvariance) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
