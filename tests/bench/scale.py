@@ -50,6 +50,7 @@ def run_rusage(cmd, timeout=TIMEOUT_S):
     timer.cancel()
     if killed:
         return None, None, "timeout"
+    run_rusage.cpu = usage.ru_utime + usage.ru_stime  # CPU seconds of the same child
     return wall, usage.ru_maxrss / 1024.0, p.returncode
 
 
@@ -179,15 +180,21 @@ def readers(scale_exe, kerf_exe, tmp):
 
 def end_to_end(scale_exe, kerf_exe, samples, tmp):
     rows = []
-    inputs = sorted(os.path.join(samples, f) for f in os.listdir(samples)
-                    if f.rsplit(".", 1)[-1] in ("svg", "dxf", "stl", "obj", "ply", "3mf"))
+    inputs, stems = [], set()
+    for f in sorted(os.listdir(samples)):
+        stem, _, ext = f.rpartition(".")
+        # kerf plan refuses two inputs that would write the same S.* (bracket.stl, .3mf)
+        if ext in ("svg", "dxf", "stl", "obj", "ply", "3mf") and stem not in stems:
+            stems.add(stem)
+            inputs.append(os.path.join(samples, f))
     for jobs in (1, 2):
         out = os.path.join(tmp, f"out_j{jobs}")
         wall, peak, code = run_rusage([kerf_exe, "plan", "-q", "-j", str(jobs), "-o", out] + inputs)
+        cpu = run_rusage.cpu if wall else None
         rows.append({"what": f"all {len(inputs)} samples", "jobs": jobs, "seconds": wall,
-                     "peak_mb": peak, "exit": code})
-        print(f"  kerf plan -j {jobs} on {len(inputs)} samples: {wall:.2f} s, peak {peak:.0f} MB, "
-              f"exit {code}", flush=True)
+                     "cpu_seconds": cpu, "peak_mb": peak, "exit": code})
+        text = f"{wall:.2f} s (CPU {cpu:.2f} s), peak {peak:.0f} MB" if wall else "timed out"
+        print(f"  kerf plan -j {jobs} on {len(inputs)} samples: {text}, exit {code}", flush=True)
     for kind, n, formats in [("smooth", 1000000, "traj,json"), ("smooth", 1000000, None),
                              ("gear", 100000, "traj,json"), ("noisy", 100000, "traj,json")]:
         path = os.path.join(tmp, f"{kind}_{n}.svg")
@@ -197,8 +204,10 @@ def end_to_end(scale_exe, kerf_exe, samples, tmp):
         wall, peak, code = run_rusage(cmd)
         what = f"{kind} {n} vertices ({os.path.getsize(path) / 1e6:.0f} MB SVG), formats " + (
             formats or "default")
-        rows.append({"what": what, "jobs": 1, "seconds": wall, "peak_mb": peak, "exit": code})
-        text = f"{wall:.2f} s, peak {peak:.0f} MB" if wall else "timed out"
+        cpu = run_rusage.cpu if wall else None
+        rows.append({"what": what, "jobs": 1, "seconds": wall, "cpu_seconds": cpu, "peak_mb": peak,
+                     "exit": code})
+        text = f"{wall:.2f} s (CPU {cpu:.2f} s), peak {peak:.0f} MB" if wall else "timed out"
         print(f"  kerf plan {what}: {text}, exit {code}", flush=True)
         os.remove(path)
     return rows
