@@ -224,13 +224,28 @@ void read_pilot_holes(const Fields& f, const json& j, PlanFile& p) {
 
 }  // namespace
 
+namespace {
+PlanFile plan_file_of(const json& j, const std::string& where);
+}  // namespace
+
 PlanFile parse_plan_file(const std::string& json_text, const std::string& where) {
   json j;
   try {
     j = json::parse(json_text);
   } catch (const json::parse_error& e) {
     throw formats::InputError(where, "byte " + std::to_string(e.byte), "not JSON: " + std::string(e.what()));
+  } catch (const json::exception& e) {  // a number beyond double range (out_of_range.406)
+    throw formats::InputError(where, "", "not JSON kerf can read: " + std::string(e.what()));
   }
+  try {
+    return plan_file_of(j, where);
+  } catch (const json::exception& e) {  // a field of an unexpected type that a check missed
+    throw formats::InputError(where, "", "not a kerf plan summary: " + std::string(e.what()));
+  }
+}
+
+namespace {
+PlanFile plan_file_of(const json& j, const std::string& where) {
   const Fields f(where);
   if (!j.is_object() || j.value("format", std::string()) != "kerf-plan")
     f.fail("", "not a kerf plan summary (\"format\": \"kerf-plan\" is missing)");
@@ -245,6 +260,7 @@ PlanFile parse_plan_file(const std::string& json_text, const std::string& where)
   read_pilot_holes(f, j, p);
   return p;
 }
+}  // namespace
 
 PlanFile read_plan_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -2,7 +2,7 @@
 # The error type and file digests: no geometry, so kerf-run, kerf-sim and kerf diff link
 # kerf's own formats without CGAL.
 kerf_library(kerf_format_base
-  SOURCES input_error.cpp digest.cpp
+  SOURCES input_error.cpp digest.cpp isolated_call.cpp size_limit.cpp
   PRIVATE_DEPS OpenSSL::Crypto)
 
 kerf_library(kerf_format_common
@@ -19,10 +19,17 @@ kerf_library(kerf_format_svg
   PUBLIC_DEPS kerf_format_common
   PRIVATE_DEPS kerf_dep_svgpp)
 
+# assimp to a triangle soup, run in a child process (isolated_call): no geometry, so the
+# mesh fuzz target builds without CGAL.
+kerf_library(kerf_format_mesh_import
+  SOURCES mesh_import.cpp mesh_wire.cpp mesh_precheck.cpp
+  PUBLIC_DEPS kerf_format_base
+  PRIVATE_DEPS assimp::assimp)
+
 kerf_library(kerf_format_mesh
   SOURCES mesh_reader.cpp
-  PUBLIC_DEPS kerf_format_common
-  PRIVATE_DEPS assimp::assimp kerf_geometry_cgal)
+  PUBLIC_DEPS kerf_format_common kerf_format_mesh_import
+  PRIVATE_DEPS kerf_geometry_cgal)
 
 kerf_library(kerf_formats
   SOURCES read_drawing.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "formats/input_error.hpp"
+#include "formats/isolated_call.hpp"
 #include "geometry/chain.hpp"
 #include "geometry/outline.hpp"
 #include "geometry/region.hpp"
@@ -33,6 +34,8 @@ struct ReadOptions {
   OpenChains open_chains = OpenChains::Error;
   // The filled region (default) or the loops exactly as drawn (geometry/region.hpp).
   geometry::LoopMode loops = geometry::LoopMode::Region;
+  // Meshes: assimp runs in a child process under these limits (formats/isolated_call.hpp).
+  ChildLimits mesh_limits;
 };
 
 struct Drawing {

@@ -55,6 +55,10 @@ constexpr int kMaxBlockDepth = 64;
 // Limits that keep a small hostile file from expanding into gigabytes.
 constexpr size_t kMaxPoints = 20'000'000;
 constexpr size_t kMaxInserts = 1'000'000;
+// Entities, block definitions and table records together (every "0" group). Each costs the
+// scan and dxflib a few hundred bytes, so 2·10^6 stays under a gigabyte, far above the drawings
+// people cut (tests/formats/limits_test.cpp).
+constexpr size_t kMaxRecords = 2'000'000;
 constexpr size_t kMaxListed = 10;
 constexpr int kMaxSplineDegree = 25;
 
@@ -254,6 +258,8 @@ class Scanner {
     for (char ch : out) {
       const unsigned char c = static_cast<unsigned char>(ch);
       if (c < 0x20 && c != '\t' && c != '\r') {
+        if (text_.rfind("\xFF\xFE", 0) == 0 || text_.rfind("\xFE\xFF", 0) == 0)
+          fail_line(1, "UTF-16 text: save the drawing as an ASCII (or UTF-8) DXF");
         std::ostringstream s;
         s << "binary data (byte 0x" << std::hex << static_cast<int>(c)
           << "): not an ASCII DXF file";
@@ -432,6 +438,8 @@ class Scanner {
       if (type != "BLOCK" && type != "ENDBLK" && !block_)
         fail_line(line, quote(type) + " in the BLOCKS section outside BLOCK ... ENDBLK");
     }
+    if (scan_.records.size() >= kMaxRecords)
+      fail_line(line, "more than " + std::to_string(kMaxRecords) + " entities and table records (kerf's limit)");
     Record r;
     r.type = type;
     r.line = line;
@@ -685,6 +693,18 @@ constexpr UnitCode kUnitCodes[] = {
     {22, "US survey in", 100.0 / 3937.0 * 1000.0}, {23, "US survey yd", 3600.0 / 3937.0 * 1000.0},
     {24, "US survey mi", 6336000.0 / 3937.0 * 1000.0}};
 
+// The innermost kMaxListed blocks of a nesting, then "...", so that a message about an entity
+// 64 blocks deep stays one readable line (tests/bad/dxf/block_nesting_10000_deep.dxf).
+std::string innermost_blocks(const std::string& via) {
+  static const std::string kStep = ", in block ";
+  size_t at = 0;
+  for (size_t i = 0; i < kMaxListed; ++i) {
+    at = via.find(kStep, at + 1);
+    if (at == std::string::npos) return via;
+  }
+  return via.substr(0, at) + ", in ...";
+}
+
 struct Context {
   Affine m;           // entity coordinates to mm
   std::string layer;  // the INSERT's effective layer, for entities on layer "0"
@@ -707,6 +727,13 @@ class Builder {
   }
 
   bool nothing_kept() const { return kept_layers_.empty(); }
+  // "LINE line 9, SPLINE handle 2F": the entities skipped as zero length.
+  std::string degenerate_summary() const {
+    std::string s;
+    for (const auto& [t, ids] : degenerate_) s += (s.empty() ? "" : "; ") + t + " " + list(ids);
+    return s;
+  }
+
   std::string skipped_summary() const {
     std::string s;
     for (const auto& [t, ids] : unsupported_)
@@ -980,7 +1007,7 @@ class Builder {
         Context child;
         child.m = place.after(Affine::translate({cc * ins->col_sp, rr * ins->row_sp})).after(local);
         child.layer = layer;
-        child.via = ", in block " + ins->name + " (" + describe(rec(id)) + ")" + ctx.via;
+        child.via = innermost_blocks(", in block " + ins->name + " (" + describe(rec(id)) + ")" + ctx.via);
         child.depth = ctx.depth + 1;
         walk(blk->second.entities, child, false);
       }
@@ -1164,6 +1191,9 @@ Drawing read_dxf(const std::string& path, const ReadOptions& options) {
       throw InputError(path, "", "no entities on layer(s) " + want + "; the drawing has " + have);
     }
     const std::string skipped = builder.skipped_summary();
+    if (const std::string degenerate = builder.degenerate_summary(); !degenerate.empty())
+      throw InputError(path, "", "nothing to cut: every curve has zero length or fewer than two vertices (" +
+                                     degenerate + ")");
     throw InputError(path, "",
                      "nothing to cut: no LINE, ARC, CIRCLE, ELLIPSE, polyline or SPLINE" +
                          (skipped.empty() ? std::string() : "; skipped " + skipped));

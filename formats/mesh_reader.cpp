@@ -20,13 +20,9 @@
 // triangle, so they alone cover the projection, at half the work. Other meshes use every
 // triangle with non-zero projected area.
 //
-// Node transforms are applied here, in double. slice_z is in mm like every length inside
+// assimp runs in a child process (mesh_import.hpp), which applies node transforms in double
+// and sends back a welded triangle soup. slice_z is in mm like every length inside
 // kerf. Vertices come as 32-bit floats (assimp's ai_real): about 7 significant digits.
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -38,7 +34,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "formats/mesh_import.hpp"
 #include "formats/readers.hpp"
+#include "formats/size_limit.hpp"
 #include "geometry/cgal/polygon_union.hpp"
 #include "geometry/ring.hpp"
 
@@ -48,36 +46,11 @@ namespace {
 using geometry::Piece;
 using geometry::Point;
 using geometry::Polyline;
+using mesh::Soup;
+using mesh::Triangle;
+using mesh::Vertex;
 
-struct Vertex {
-  double x, y, z;
-};
-
-struct Triangle {
-  std::array<uint32_t, 3> v;
-  uint32_t mesh;  // index into Soup::mesh_names
-  uint32_t face;  // index among the mesh's triangles after assimp's triangulation
-};
-
-// The triangles of every mesh placed in the scene, in world coordinates (mm), with vertices
-// welded by exact position.
-struct Soup {
-  std::vector<Vertex> vertices;
-  std::vector<Triangle> triangles;
-  std::vector<std::string> mesh_names;  // "mesh 0 'bracket'", per placed mesh
-  size_t skipped_primitives = 0;        // points and lines
-  double zmin = std::numeric_limits<double>::infinity();
-  double zmax = -std::numeric_limits<double>::infinity();
-};
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
-std::string mm(double v) { return num(v) + " mm"; }
+std::string mm(double v) { return mesh::format_number(v) + " mm"; }
 
 std::string z_range(const Soup& soup) { return mm(soup.zmin) + " to " + mm(soup.zmax); }
 
@@ -85,187 +58,6 @@ std::string face_name(const Soup& soup, const Triangle& t) {
   return soup.mesh_names[t.mesh] + " face " + std::to_string(t.face);
 }
 
-struct PositionKey {
-  uint64_t x, y, z;
-  friend bool operator==(const PositionKey&, const PositionKey&) = default;
-};
-
-struct PositionHash {
-  size_t operator()(const PositionKey& k) const {
-    uint64_t h = k.x;
-    h = (h ^ (h >> 31)) * 0x9E3779B97F4A7C15ull ^ k.y;
-    h = (h ^ (h >> 31)) * 0x9E3779B97F4A7C15ull ^ k.z;
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
-
-uint64_t bits(double f) {
-  f += 0.0;  // -0 and +0 are one position
-  uint64_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-// Affine map, rows of [R | t], in double so placing a mesh adds no float rounding.
-struct Affine {
-  double m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
-
-  static Affine of(const aiMatrix4x4& a) {
-    Affine r;
-    for (unsigned i = 0; i < 3; ++i)
-      for (unsigned j = 0; j < 4; ++j) r.m[i][j] = a[i][j];
-    return r;
-  }
-  friend Affine operator*(const Affine& p, const Affine& q) {
-    Affine r;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 4; ++j) {
-        double v = j == 3 ? p.m[i][3] : 0.0;
-        for (int k = 0; k < 3; ++k) v += p.m[i][k] * q.m[k][j];
-        r.m[i][j] = v;
-      }
-    return r;
-  }
-  Vertex apply(const aiVector3D& p) const {
-    const double x = p.x, y = p.y, z = p.z;
-    return {m[0][0] * x + m[0][1] * y + m[0][2] * z + m[0][3],
-            m[1][0] * x + m[1][1] * y + m[1][2] * z + m[1][3],
-            m[2][0] * x + m[2][1] * y + m[2][2] * z + m[2][3]};
-  }
-};
-
-const aiScene* import_scene(Assimp::Importer& importer, const std::string& path) {
-  // Only positions matter; dropping the rest lets JoinIdenticalVertices weld STL's
-  // per-face-normal vertices.
-  importer.SetPropertyInteger(
-      AI_CONFIG_PP_RVC_FLAGS,
-      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
-          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  // Node transforms are applied here rather than by aiProcess_PreTransformVertices: in double,
-  // without merging meshes (so messages can name them), and never touching orphan meshes.
-  const unsigned flags =
-      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
-  const aiScene* scene = nullptr;
-  try {
-    scene = importer.ReadFile(path, flags);
-  } catch (const std::exception& e) {
-    throw InputError(path, "", std::string("assimp cannot read it: ") + e.what());
-  }
-  if (scene == nullptr) {
-    std::string why = importer.GetErrorString();
-    if (why.empty()) why = "unknown error";
-    throw InputError(path, "", "assimp cannot read it: " + why);
-  }
-  return scene;
-}
-
-class Collector {
- public:
-  Collector(const std::string& path, const aiScene& scene, double scale)
-      : path_(path), scene_(scene), uses_(scene.mNumMeshes, 0) {
-    scale_.m[0][0] = scale_.m[1][1] = scale_.m[2][2] = scale;
-  }
-
-  Soup run() {
-    if (scene_.mRootNode != nullptr) {
-      count_uses(scene_.mRootNode, 0);
-      place(scene_.mRootNode, scale_, 0);
-    }
-    // A node graph that places nothing (some importers): take the meshes as they are.
-    if (placed_ == 0)
-      for (unsigned m = 0; m < scene_.mNumMeshes; ++m) add(m, scale_);
-    if (soup_.triangles.empty())
-      throw InputError(path_, "",
-                       soup_.skipped_primitives > 0
-                           ? "the mesh has only points and lines, no triangles"
-                           : "the file holds no triangles (an empty scene)");
-    return std::move(soup_);
-  }
-
- private:
-  static constexpr int kMaxDepth = 1000;  // a node graph is a tree; this only stops a loop
-
-  void count_uses(const aiNode* node, int depth) {
-    if (depth > kMaxDepth) throw InputError(path_, "", "the scene's node graph is too deep");
-    for (unsigned i = 0; i < node->mNumMeshes; ++i)
-      if (node->mMeshes[i] < uses_.size()) ++uses_[node->mMeshes[i]];
-    for (unsigned c = 0; c < node->mNumChildren; ++c)
-      if (node->mChildren[c] != nullptr) count_uses(node->mChildren[c], depth + 1);
-  }
-
-  void place(const aiNode* node, const Affine& parent, int depth) {
-    const Affine here = parent * Affine::of(node->mTransformation);
-    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-      const unsigned m = node->mMeshes[i];
-      if (m >= scene_.mNumMeshes)
-        throw InputError(path_, "node '" + std::string(node->mName.C_Str()) + "'",
-                         "refers to mesh " + std::to_string(m) + " of " +
-                             std::to_string(scene_.mNumMeshes));
-      add(m, here);
-      ++placed_;
-    }
-    for (unsigned c = 0; c < node->mNumChildren; ++c)
-      if (node->mChildren[c] != nullptr) place(node->mChildren[c], here, depth + 1);
-  }
-
-  void add(unsigned m, const Affine& where) {
-    const aiMesh* mesh = scene_.mMeshes[m];
-    std::string name = "mesh " + std::to_string(m);
-    if (mesh != nullptr && mesh->mName.length > 0) name += " '" + std::string(mesh->mName.C_Str()) + "'";
-    if (uses_[m] > 1) name += " (placement " + std::to_string(++instance_[m]) + ")";
-    if (mesh == nullptr) return;
-    const uint32_t part = static_cast<uint32_t>(soup_.mesh_names.size());
-    soup_.mesh_names.push_back(name);
-    std::vector<uint32_t> remap(mesh->mNumVertices);
-    for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
-      const aiVector3D& p = mesh->mVertices[i];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InputError(path_, name,
-                         "a vertex coordinate is not a finite number: (" + num(p.x) + ", " +
-                             num(p.y) + ", " + num(p.z) + ")");
-      const Vertex w = where.apply(p);
-      if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
-        throw InputError(path_, name, "its placement (node transform) is not finite");
-      const PositionKey key{bits(w.x), bits(w.y), bits(w.z)};
-      auto [it, fresh] = ids_.try_emplace(key, static_cast<uint32_t>(soup_.vertices.size()));
-      if (fresh) soup_.vertices.push_back(w);
-      remap[i] = it->second;
-    }
-    uint32_t triangle_index = 0;
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
-        ++soup_.skipped_primitives;
-        continue;
-      }
-      Triangle t{{}, part, triangle_index++};
-      for (int k = 0; k < 3; ++k) {
-        const unsigned v = face.mIndices[k];
-        if (v >= mesh->mNumVertices)
-          throw InputError(path_, name + " face " + std::to_string(f),
-                           "refers to vertex " + std::to_string(v) + " of " +
-                               std::to_string(mesh->mNumVertices));
-        t.v[k] = remap[v];
-      }
-      if (t.v[0] == t.v[1] || t.v[1] == t.v[2] || t.v[2] == t.v[0]) continue;  // a repeated vertex
-      for (uint32_t v : t.v) {
-        soup_.zmin = std::min(soup_.zmin, soup_.vertices[v].z);
-        soup_.zmax = std::max(soup_.zmax, soup_.vertices[v].z);
-      }
-      soup_.triangles.push_back(t);
-    }
-  }
-
-  const std::string& path_;
-  const aiScene& scene_;
-  Affine scale_;
-  std::vector<unsigned> uses_;
-  std::unordered_map<unsigned, unsigned> instance_;
-  std::unordered_map<PositionKey, uint32_t, PositionHash> ids_;
-  size_t placed_ = 0;
-  Soup soup_;
-};
 
 Piece closed_piece(Polyline ring, std::string origin) {
   ring.push_back(ring.front());  // chain_pieces sees a piece whose ends meet as a loop
@@ -486,6 +278,7 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "", "no such file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "not a regular file");
+  refuse_larger_than(path, kMaxMeshBytes, "meshes");
 
   Drawing d;
   d.path = path;
@@ -503,9 +296,7 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
                             : "mm (assumed; meshes carry no units)";
   }
 
-  Assimp::Importer importer;
-  const aiScene* scene = import_scene(importer, path);
-  const Soup soup = Collector(path, *scene, d.mm_per_unit).run();
+  const Soup soup = mesh::import_soup_isolated(path, d.mm_per_unit, options.mesh_limits);
   if (soup.skipped_primitives > 0)
     d.warnings.push_back("skipped " + std::to_string(soup.skipped_primitives) +
                          " point and line primitives");

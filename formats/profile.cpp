@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 #include <numbers>
 #include <string_view>
@@ -53,6 +54,9 @@ void only_keys(const std::string& path, const toml::table& t, const char* table,
 }
 
 toml::table parse(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a profile");
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
   try {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {

@@ -1,7 +1,6 @@
 // Reads kerf-run run logs and kerf-sim truth logs (docs/executor.md), line by line so a
 // 14-hour log is never held as text, with one error per problem (file, line, reason).
 #include <charconv>
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -34,6 +33,9 @@ bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(
 std::string shown(std::string_view s) {
   constexpr size_t kMax = 48;  // enough to recognise a line, short enough for one message
   std::string out(s.substr(0, kMax));
+  // Binary bytes would garble the terminal: they are shown as '?'.
+  for (char& c : out)
+    if (const auto u = static_cast<unsigned char>(c); (u < 0x20 && c != '\t') || u >= 0x7F) c = '?';
   if (s.size() > kMax) out += "...";
   return "'" + out + "'";
 }

@@ -59,6 +59,7 @@
 #include <svgpp/utility/arc_endpoint_to_center.hpp>
 
 #include "formats/readers.hpp"
+#include "formats/size_limit.hpp"
 #include "geometry/flatten.hpp"
 
 namespace kerf::formats {
@@ -867,7 +868,14 @@ void Node::on_exit_element() {
     load_use();
     return;
   }
-  if (!drawn) return;
+  if (!drawn) {
+    // SVG draws nothing for a basic shape of zero size (r, rx, ry, width or height 0); say so,
+    // or "no closed outline" would not say why (tests/bad/svg/zero_radius_circle.svg).
+    const std::string name = local_name(xml_);
+    if (name == "circle" || name == "ellipse" || name == "rect")
+      shared_->skip("shapes of zero size (r, rx, ry, width or height 0) draw nothing", xml_);
+    return;
+  }
   if (invisible_) {
     shared_->skip("invisible shapes (visibility:hidden) skipped", xml_);
     return;
@@ -956,6 +964,7 @@ void scan(xmlNode* node, xmlNs* adopt, Shared& shared, int depth = 0) {
 }  // namespace
 
 Drawing read_svg(const std::string& path, const ReadOptions& options) {
+  refuse_larger_than(path, kMaxSvgBytes, "SVG drawings");
   const std::string bytes = read_bytes(path);
   auto doc = parse_xml(path, bytes);
   const SourceText source(bytes);

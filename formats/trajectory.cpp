@@ -86,7 +86,7 @@ TrajectoryMeta parse_meta(const std::string& path, std::string_view line) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(line.substr(2));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(path, line_at(2), std::string("metadata is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw InputError(path, line_at(2), "metadata must be a JSON object");
@@ -245,7 +245,7 @@ std::string meta_json(const TrajectoryMeta& m) {
     nlohmann::ordered_json extra;
     try {
       extra = nlohmann::ordered_json::parse(m.extra_json);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
       throw std::invalid_argument(std::string("trajectory metadata: extra_json is not valid JSON: ") + e.what());
     }
     if (!extra.is_object()) throw std::invalid_argument("trajectory metadata: extra_json must be a JSON object");
@@ -346,7 +346,8 @@ Trajectory read_trajectory(const std::string& path) {
     tr.rows.push_back(parse_row(path, line_no, line));
   }
   if (!header_seen) throw InputError(path, line_at(line_no + 1), "missing the column header line");
-  if (tr.rows.empty()) throw InputError(path, line_at(line_no + 1), "no rows after the column header");
+  // No rows is a plan that cuts nothing (every loop unreachable): kerf plan writes it, so it
+  // is read (docs/formats.md); kerf check then fails its coverage, kerf-run refuses to run it.
   return tr;
 }
 

@@ -16,7 +16,7 @@ std::vector<geometry::Polyline> unreachable_from_plan(const std::string& plan_pa
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw formats::InputError(plan_path, "", std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "kerf-plan")

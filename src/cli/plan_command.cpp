@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/memory_limit.hpp"
 #include "cli/plan_summary.hpp"
 #include "cli/read_options.hpp"
 #include "formats/atomic_file.hpp"
@@ -35,6 +36,7 @@ struct PlanArgs {
   std::string formats = "traj,gcode,json,svg,pdf";
   int jobs = 1;
   bool quiet = false;
+  std::string max_memory;  // "" = default_memory_limit()
   ReaderArgs reader;
 };
 
@@ -70,6 +72,8 @@ Outcome plan_one(const std::string& input, const std::string& outdir, const pipe
     return {ExitStatus::Failed, std::string("error: ") + e.what()};
   } catch (const formats::WriteError& e) {
     return {ExitStatus::Failed, std::string("error: ") + e.what()};
+  } catch (const std::bad_alloc&) {
+    return {ExitStatus::Failed, "error: " + input + ": out of memory: planning it needs more than --max-memory allows"};
   } catch (const std::exception& e) {  // geometry::GeometryError and the rest: the input names it
     return {ExitStatus::Failed, "error: " + input + ": " + e.what()};
   }
@@ -97,6 +101,26 @@ std::string stem_clash(const std::vector<std::string>& inputs) {
     auto [it, fresh] = stems.emplace(stem, in);
     if (!fresh) return it->second + " and " + in + " would both write " + stem + ".*: plan them into separate folders";
   }
+  return "";
+}
+
+// An input that an output would overwrite: `kerf plan out/a.svg -o out` writes its report to
+// out/a.svg. Returns the message, or "" when every input is safe.
+std::string clobbered_input(const PlanArgs& args, const pipeline::Outputs& outputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> inputs = args.inputs;
+  if (!args.tool_file.empty()) inputs.push_back(args.tool_file);
+  if (!args.robot_file.empty()) inputs.push_back(args.robot_file);
+  for (const std::string& drawing : args.inputs)
+    for (pipeline::Output o : pipeline::kAllOutputs) {
+      if (!outputs.has(o)) continue;
+      const fs::path out = fs::path(args.outdir) / (fs::path(drawing).stem().string() + "." + pipeline::extension(o));
+      for (const std::string& in : inputs) {
+        std::error_code ec;
+        if (fs::equivalent(in, out, ec))
+          return in + " is also an output (" + out.string() + "): choose another output folder";
+      }
+    }
   return "";
 }
 
@@ -148,6 +172,20 @@ ExitStatus run_plan(const PlanArgs& args) {
     std::cerr << "kerf plan: " << clash << "\n";
     return ExitStatus::Usage;
   }
+  if (const std::string clash = clobbered_input(args, outputs); !clash.empty()) {
+    std::cerr << "kerf plan: " << clash << "\n";
+    return ExitStatus::Usage;
+  }
+  const auto max_memory =
+      args.max_memory.empty() ? std::optional<size_t>(default_memory_limit()) : parse_memory_size(args.max_memory);
+  if (!max_memory) {
+    std::cerr << "kerf plan: --max-memory: '" << args.max_memory << "' is not a size like 4G or 512M\n";
+    return ExitStatus::Usage;
+  }
+  if (!apply_memory_limit(*max_memory)) {
+    std::cerr << "kerf plan: --max-memory: the system refused the limit\n";
+    return ExitStatus::Failed;
+  }
   std::error_code ec;
   std::filesystem::create_directories(args.outdir, ec);
   if (ec) {
@@ -174,10 +212,9 @@ void add_plan_command(CLI::App& app, ExitStatus& status) {
   auto* cmd = app.add_subcommand("plan", "Plan cuts: drawings to trajectories and plan summaries");
   cmd->add_option("inputs", args->inputs, "Drawings: .dxf, .svg, or meshes")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder (created if missing)")->capture_default_str();
-  cmd->add_option("--tool", args->tool_file, "Tool profile (TOML); default: the paper's robot")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--robot", args->robot_file, "Robot profile (TOML); default: the paper's iRobot Create")
-      ->check(CLI::ExistingFile);
+  // Missing files and folders are the profile reader's errors (status 1, tests/bad/profile/).
+  cmd->add_option("--tool", args->tool_file, "Tool profile (TOML); default: the paper's robot");
+  cmd->add_option("--robot", args->robot_file, "Robot profile (TOML); default: the paper's iRobot Create");
   cmd->add_option("--rmin", args->rmin, "Minimum turning radius of the blade, mm")->check(CLI::PositiveNumber);
   cmd->add_option("--blade-depth", args->blade_depth, "Blade depth l, mm (Rmin = l / tan(angle))")
       ->check(CLI::PositiveNumber);
@@ -202,6 +239,9 @@ void add_plan_command(CLI::App& app, ExitStatus& status) {
   cmd->add_option("-j,--jobs", args->jobs, "Plan this many files in parallel")->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print only errors and incomplete plans");
+  cmd->add_option("--max-memory", args->max_memory,
+                  "Address-space limit: 4G, 512M, 0 for none (default: 3/4 of physical memory, " +
+                      describe_bytes(default_memory_limit()) + " here)");
   add_reader_options(*cmd, args->reader);
   cmd->callback([args, &status] { status = run_plan(*args); });
 }

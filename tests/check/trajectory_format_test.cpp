@@ -146,6 +146,23 @@ TEST(TrajectoryFormat, RoundTrip) {
   EXPECT_EQ(slurp(f), slurp(f2));
 }
 
+// What kerf writes, kerf reads: a plan that cuts nothing has no rows, and one with a single
+// row (a lone pilot hole) has one; both come back as written.
+TEST(TrajectoryFormat, NoRowsAndOneRowRoundTrip) {
+  TempDir d;
+  for (size_t keep : {size_t{0}, size_t{1}}) {
+    Trajectory tr = sample();
+    tr.rows.resize(keep);
+    const std::string f = d.file("r" + std::to_string(keep) + ".traj.csv");
+    write_trajectory(f, tr);
+    const Trajectory back = read_trajectory(f);
+    EXPECT_EQ(back.rows.size(), keep);
+    const std::string f2 = d.file("again" + std::to_string(keep) + ".traj.csv");
+    write_trajectory(f2, back);
+    EXPECT_EQ(slurp(f), slurp(f2));
+  }
+}
+
 TEST(TrajectoryFormat, WrittenFileMatchesTheDocumentedLayout) {
   TempDir d;
   Trajectory tr;
@@ -217,7 +234,6 @@ TEST(TrajectoryFormat, MalformedFilesNameTheLine) {
   expect_error(pre, 3, "missing the column header");
   expect_error(pre + "# c\nt,y,x,theta,v,kappa,dir,cut,section,kind\n" + row, 4, "expected the column header");
   expect_error(pre + "t,x,y,theta,v,kappa,dir,cut,section,kind,extra\n" + row, 3, "expected the column header");
-  expect_error(head, 4, "no rows");
   expect_error(head + row + "0.05,1,2,3,4,5,0,0,0\n", 5, "9 fields, expected 10");
   expect_error(head + row + "0.05,1,2,3,4,5,0,0,0,O,1\n", 5, "more than 10 fields");
   expect_error(head + row + row + "0.05,1.2.3,2,3,4,5,0,0,0,O\n", 6, "column 'x': '1.2.3' is not a number");

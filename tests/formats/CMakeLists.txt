@@ -1,6 +1,6 @@
 kerf_test(kerf_dxf_test SOURCES dxf_reader_test.cpp DEPS kerf_format_dxf)
 kerf_test(kerf_svg_test SOURCES svg_reader_test.cpp DEPS kerf_format_svg)
-kerf_test(kerf_mesh_test SOURCES mesh_reader_test.cpp DEPS kerf_format_mesh)
+kerf_test(kerf_mesh_test SOURCES mesh_reader_test.cpp mesh_isolation_test.cpp DEPS kerf_format_mesh)
 kerf_test(kerf_formats_test SOURCES cross_format_test.cpp DEPS kerf_formats)
 kerf_test(kerf_loop_repair_test SOURCES loop_repair_test.cpp DEPS kerf_formats)
 
@@ -23,3 +23,5 @@ if(KERF_SYSTEM_PYTHON)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(kerf_region_area_oracle PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+kerf_test(kerf_isolated_call_test SOURCES isolated_call_test.cpp DEPS kerf_format_base)
+kerf_test(kerf_limits_test SOURCES limits_test.cpp DEPS kerf_formats)

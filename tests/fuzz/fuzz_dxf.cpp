@@ -1,0 +1,15 @@
+// libFuzzer target: the DXF reader (the structure scan, dxflib, block expansion, chaining). Only InputError may leave it.
+#include <cstddef>
+#include <cstdint>
+
+#include "formats/readers.hpp"
+#include "tests/fuzz/memory_file.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const kerf::fuzz::MemoryFile file(data, size);
+  try {
+    kerf::formats::read_dxf(file.path(), kerf::formats::ReadOptions{});
+  } catch (const kerf::formats::InputError&) {
+  }
+  return 0;
+}
