@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -103,6 +104,30 @@ TEST(NothingLost, SigkillAtRandomMomentsLeavesOldOrCompleteFiles) {
   EXPECT_GT(old_seen, 0);
   EXPECT_GT(new_seen, 0);
   fs::remove_all(root);
+}
+
+// kerf plan out/square.svg -o out would write its report over its input: refused, and the
+// input is untouched.
+TEST(NothingLost, AnInputThatIsAlsoAnOutputIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("kerf-clobber-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path input = dir / "square.svg";
+  fs::copy_file(fs::path(KERF_SOURCE_DIR) / "samples" / "square.svg", input);
+  const std::string before = slurp(input);
+  const std::string command = std::string(KERF_EXE) + " plan " + input.string() + " -o " + dir.string() + " 2>&1";
+  FILE* p = ::popen(command.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << out;
+  EXPECT_EQ(out, "kerf plan: " + input.string() + " is also an output (" + input.string() +
+                     "): choose another output folder\n");
+  EXPECT_EQ(slurp(input), before);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
 }
 
 }  // namespace
