@@ -186,12 +186,16 @@ void check_stl(const std::string& name, const std::string& head, uint64_t size) 
 // OFF: "OFF", then "V F E"; every vertex needs three numbers and every face a count and an
 // index, at least two bytes each.
 void check_off(const std::string& name, const std::string& head, uint64_t size) {
-  std::istringstream in(head);
-  std::string magic;
-  in >> magic;
-  if (magic != "OFF") return;  // COFF, NOFF, 4OFF ...: left to assimp
-  std::string v, f;
-  in >> v >> f;
+  // The header's words, '#' comments dropped.
+  std::istringstream lines(head);
+  std::vector<std::string> words;
+  for (std::string line; words.size() < 3 && std::getline(lines, line);) {
+    std::istringstream in(line.substr(0, line.find('#')));
+    for (std::string w; words.size() < 3 && in >> w;) words.push_back(w);
+  }
+  if (words.size() < 3 || words[0] != "OFF") return;  // COFF, NOFF, 4OFF ...: left to assimp
+  const std::string& v = words[1];
+  const std::string& f = words[2];
   uint64_t nv = 0, nf = 0;
   const auto [e1, c1] = std::from_chars(v.data(), v.data() + v.size(), nv);
   const auto [e2, c2] = std::from_chars(f.data(), f.data() + f.size(), nf);

@@ -76,9 +76,9 @@ constexpr size_t kMaxElements = 1'000'000;
 constexpr int kMaxUseDepth = 32;
 // libxml2 is run with XML_PARSE_HUGE (a 10^6-vertex outline is ~20 MB in one path
 // attribute, past libxml2's 10 MB default), so kerf sets its own limits instead
-// (docs/formats.md): the file size, and the element nesting depth, which bounds the
-// recursion of scan() and svg++'s traversal (libxml2's own HUGE depth limit is 2048).
-constexpr size_t kMaxSvgBytes = size_t{256} << 20;
+// (docs/formats.md): the file size (kMaxSvgBytes, size_limit.hpp, checked before the file is
+// read and again on its bytes), and the element nesting depth, which bounds the recursion of
+// scan() and svg++'s traversal (libxml2's own HUGE depth limit is 2048).
 constexpr int kMaxElementDepth = 256;
 
 // ---------------------------------------------------------------------------------------

@@ -547,14 +547,15 @@ std::string reason_for(const std::string& path, const ReadOptions& o = {}) {
 TEST_F(MeshBad, MissingFile) { EXPECT_EQ(reason_for(data("no_such_file.stl")), "no such file"); }
 
 TEST_F(MeshBad, UnreadableFormats) {
-  EXPECT_TRUE(Has(reason_for(data("garbage.stl")), "assimp cannot read it: "));
-  EXPECT_TRUE(Has(reason_for(data("truncated.stl")), "assimp cannot read it: "));
+  // Binary STL whose triangle count does not match its size: refused before assimp.
+  EXPECT_TRUE(Has(reason_for(data("garbage.stl")), "triangles (92697981884 bytes), but the file has 1000 bytes"));
+  EXPECT_TRUE(Has(reason_for(data("truncated.stl")), "declares 12 triangles (684 bytes), but the file has 354 bytes"));
   EXPECT_TRUE(Has(reason_for(write("notes.kerfx", "not a mesh at all\n")), "assimp cannot read it: "));
 }
 
 TEST_F(MeshBad, EmptyObj) {
   EXPECT_TRUE(Has(reason_for(data("empty.obj")), "no triangles"));
-  EXPECT_TRUE(Has(reason_for(write("zero.obj", "")), "assimp cannot read it: "));
+  EXPECT_EQ(reason_for(write("zero.obj", "")), "the file is empty");
 }
 
 TEST_F(MeshBad, NonWatertightSection) {
