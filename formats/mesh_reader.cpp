@@ -81,8 +81,8 @@ constexpr double kSectionGapClose = 1.0;
 
 std::string gap_warning(const geometry::OpenChain& c) {
   return "closed a gap of " + mm(geometry::distance(c.front.at, c.back.at)) + " in the section between (" +
-         num(c.front.at.x) + ", " + num(c.front.at.y) + ") and (" + num(c.back.at.x) + ", " +
-         num(c.back.at.y) + ") mm";
+         mesh::format_number(c.front.at.x) + ", " + mesh::format_number(c.front.at.y) + ") and (" + mesh::format_number(c.back.at.x) + ", " +
+         mesh::format_number(c.back.at.y) + ") mm";
 }
 
 // Chains the section's segments, closes small gaps, and refuses or skips the other open chains.
