@@ -51,6 +51,9 @@ geometry::Outline finish_loops(const std::string& file, std::vector<geometry::So
   if (loops.empty()) throw InputError(file, "", "the drawing has no closed outline to cut");
   try {
     geometry::Resolution r = geometry::resolve_loops(std::move(loops), options.loops, options.tol);
+    // Loops whose filled region is empty (a polygon through collinear points) would
+    // otherwise give a "complete" plan of nothing.
+    if (r.loops.empty()) throw InputError(file, "", "the drawing's loops enclose no area: nothing to cut");
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
     return geometry::build_outline(std::move(r.loops), options.tol);
   } catch (const geometry::GeometryError& e) {
