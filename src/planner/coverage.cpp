@@ -26,17 +26,26 @@ CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
 
 }  // namespace
 
-CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg) {
-  CoverageMask mask = empty_mask(curve, cfg);
+PathCoverage::PathCoverage(const std::vector<PathRun>& path, const PlannerConfig& cfg) : cfg_(cfg) {
   std::vector<geometry::cgal::Segment> segs;
   for (const PathRun& r : path)
     for (size_t i = 1; i < r.points.size(); ++i) segs.push_back({r.points[i - 1].pose.p, r.points[i].pose.p});
-  if (segs.empty()) return mask;
-  const geometry::cgal::SegmentTree tree(std::move(segs));
-  const double tol = covered_within(cfg);
+  tree_ = std::make_unique<geometry::cgal::SegmentTree>(std::move(segs));
+}
+
+PathCoverage::~PathCoverage() = default;
+
+CoverageMask PathCoverage::mask(const Curve& curve) const {
+  CoverageMask mask = empty_mask(curve, cfg_);
+  if (tree_->empty()) return mask;
+  const double tol = covered_within(cfg_);
   for (size_t k = 0; k < mask.covered.size(); ++k)
-    mask.covered[k] = tree.nearest(mask.at[k]).distance <= tol;
+    mask.covered[k] = tree_->nearest(mask.at[k]).distance <= tol;
   return mask;
+}
+
+CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg) {
+  return PathCoverage(path, cfg).mask(curve);
 }
 
 std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,

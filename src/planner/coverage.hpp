@@ -3,11 +3,16 @@
 // Not here: deciding what to do about the uncovered stretches.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "planner/config.hpp"
 #include "planner/curve.hpp"
 #include "planner/plan.hpp"
+
+namespace kerf::geometry::cgal {
+class SegmentTree;
+}
 
 namespace kerf::planner {
 
@@ -18,8 +23,24 @@ struct CoverageMask {
   double s_of(size_t k) const { return step * static_cast<double>(k); }
 };
 
-// Coverage of `curve` by `path`, within tuning::kCoverageMeasured * coverage_tol: slightly stricter than the
-// promise, so an independent checker agrees.
+// The blade's whole path as one segment tree, asked for the coverage of each loop in turn.
+// Build it once per path: a tree per loop made the sheet of 200 parts (600 loops) spend
+// minutes rebuilding the same tree (docs/performance.md). Usage: PathCoverage cov(path, cfg);
+// then cov.mask(curve) for every loop. It does not follow later changes to the path.
+class PathCoverage {
+ public:
+  PathCoverage(const std::vector<PathRun>& path, const PlannerConfig& cfg);
+  ~PathCoverage();
+  // Coverage of `curve` by the path, within tuning::kCoverageMeasured * coverage_tol: slightly
+  // stricter than the promise, so an independent checker agrees.
+  CoverageMask mask(const Curve& curve) const;
+
+ private:
+  std::unique_ptr<geometry::cgal::SegmentTree> tree_;
+  PlannerConfig cfg_;
+};
+
+// PathCoverage(path, cfg).mask(curve): for one loop alone.
 CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg);
 
 // Marks the samples of `mask` within that tolerance of the polyline `pts`.

@@ -50,8 +50,9 @@ class PilotCover {
   std::vector<PilotHole> run() {
     std::vector<PilotHole> holes;
     const std::vector<PathRun> runs = path_.runs();
+    const PathCoverage coverage(runs, cfg_);
     std::vector<CoverageMask> masks;
-    for (const LoopInput* l : loops_) masks.push_back(coverage_mask(runs, *l->curve, cfg_));
+    for (const LoopInput* l : loops_) masks.push_back(coverage.mask(*l->curve));
     const double drill_cost = tuning::kDrillCostRmin * cfg_.rmin;
     while (holes.size() < kMaxHoles) {
       std::optional<Excursion> best;

@@ -59,6 +59,30 @@ std::string why_unreachable(const Unreachable& u, const Curve& c, const LoopSect
   return why;
 }
 
+// What the remedy search already knows about the points further out along one ray of its
+// fan, from the last point it evaluated there. The distance to the boundary changes by at
+// most the distance moved, so
+// - a point at depth d in material has material all round it within d: the next points
+//   within d are in material too, and would be passed over;
+// - a point in waste at clearance c has none above c + t at distance t: while that stays
+//   below the best clearance found, no point there could be chosen.
+// - once the straight way out to a point crosses material, the way to every point beyond
+//   crosses the same material: the ray is closed.
+// Skipping those points gives the same remedy as evaluating every one, for a fraction of
+// the queries (the sheet of 200 parts spent seconds here: docs/performance.md).
+struct RayBound {
+  double r = 0.0;               // where the last evaluated point was
+  double in_material = -1.0;    // its depth when in material, else < 0
+  double clearance = INFINITY;  // its clearance when in waste, else infinite
+  bool closed = false;
+  // kRoundingMm keeps the bounds clear of the distance query's rounding.
+  static constexpr double kRoundingMm = 1e-9;
+  bool skips(double r2, double best_clear) const {
+    const double moved = r2 - r + kRoundingMm;
+    return closed || moved < in_material || clearance + moved < best_clear;
+  }
+};
+
 // Remedy: the nearest point in the same waste (straight there without crossing material)
 // with room for a 2*Rmin disc, searched in a fan about the normal; else the roomiest.
 void propose_remedy(Unreachable& u, const Curve& c, const WasteMap& waste, double rmin) {
@@ -70,13 +94,24 @@ void propose_remedy(Unreachable& u, const Curve& c, const WasteMap& waste, doubl
   Point best{};
   bool found = false;
   const double step = std::max(1.0, rmin / tuning::kRemedyStepsPerRmin);
+  std::vector<RayBound> rays(2 * tuning::kRemedyFanSteps + 1);
   for (double r = 1.0; r <= tuning::kRemedyReachRmin * rmin && !found; r += step) {
     for (int turn = -tuning::kRemedyFanSteps; turn <= tuning::kRemedyFanSteps && !found; ++turn) {
+      RayBound& ray = rays[static_cast<size_t>(turn + tuning::kRemedyFanSteps)];
+      if (ray.skips(r, best_clear)) continue;
       const double ang = turn * tuning::kRemedyFanStep;
       const Point dir{n.x * std::cos(ang) - n.y * std::sin(ang), n.x * std::sin(ang) + n.y * std::cos(ang)};
       const Point q = mid + r * dir;
-      if (waste.depth(q) >= 0 || !waste.segment_in_waste(mid, q)) continue;
-      const double clear = waste.clearance(q);
+      const double d = waste.depth(q);
+      ray = d >= 0 ? RayBound{r, d, INFINITY} : RayBound{r, -1.0, -d};
+      // In waste, -depth is the clearance (the same nearest-edge query): a point that could
+      // neither be the roomiest nor have room for the disc needs no straight-line test.
+      if (d >= 0 || (-d <= best_clear && -d < need)) continue;
+      if (!waste.segment_in_waste(mid, q)) {
+        ray.closed = true;
+        continue;
+      }
+      const double clear = -d;
       if (clear > best_clear) {
         best_clear = clear;
         best = q;
@@ -110,9 +145,10 @@ Unreachable stretch_of(int loop, const Curve& c, const CoverageMask& mask, const
 
 void report_uncovered(Plan& plan, const std::vector<LoopToReport>& loops, const WasteMap& waste) {
   const PlannerConfig& cfg = plan.config;
+  const PathCoverage coverage(plan.path, cfg);
   for (size_t li = 0; li < loops.size(); ++li) {
     const Curve& c = *loops[li].curve;
-    const CoverageMask mask = coverage_mask(plan.path, c, cfg);
+    const CoverageMask mask = coverage.mask(c);
     for (const Stretch& st : uncovered_stretches(mask.covered)) {
       Unreachable u = stretch_of(static_cast<int>(li), c, mask, st);
       u.reason = why_unreachable(u, c, *loops[li].sections, cfg.rmin);
