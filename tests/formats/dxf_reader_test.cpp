@@ -774,6 +774,11 @@ TEST(DxfBadInput, GeneratedFiles) {
       {"", {"the file is empty"}},
       {"0\nSECTION\n2\nENTITIES\n0\nLINE\n5\nB6\n10\n" + std::string(2000, '1') + "\n" + tail,
        {"line 10", "longer than"}},
+      // The degree limit (formats/dxf/splines.cpp) and the quoted value's length (values.cpp).
+      {head + "0\nSPLINE\n5\nAG\n71\n26\n72\n0\n73\n2\n10\n0\n20\n0\n10\n1\n20\n1\n" + tail,
+       {"SPLINE handle AG", "bad spline data: degree 26"}},
+      {head + "0\nLINE\n5\nB7\n10\n" + std::string(50, 'x') + "\n20\n0\n" + tail,
+       {"LINE handle B7", "'" + std::string(40, 'x') + "...'", "not a decimal number"}},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     const std::string path = dir.write(file_name("bad", i), cases[i].first);

@@ -1,0 +1,26 @@
+// Pass 2 of the DXF reader: dxflib reads the entity data of a file the structure check
+// (scanner.hpp) has passed. Each dxflib callback is tied to the record of pass 1 it belongs
+// to (dxflib completes an entity when the next group 0 arrives), so entity i of the result
+// is the data of record i. It does NOT check structure or values (pass 1 did) and draws
+// nothing (builder.hpp). dxflib stays inside collector.cpp. Private to the DXF reader.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/dxf/entities.hpp"
+#include "formats/dxf/records.hpp"
+
+namespace kerf::formats::dxf {
+
+struct Entities {
+  std::vector<Data> data;         // one per record; monostate where dxflib gave nothing
+  std::optional<int> insunits;    // the header's $INSUNITS
+};
+
+// Runs dxflib over `file`. Throws InputError when dxflib cannot open it, or when its entities
+// and `scan`'s records disagree.
+Entities collect_entities(const std::string& file, const Scan& scan);
+
+}  // namespace kerf::formats::dxf

@@ -1,0 +1,28 @@
+#include "formats/dxf/records.hpp"
+
+namespace kerf::formats::dxf {
+
+const char* section_name(Section s) {
+  switch (s) {
+    case Section::Header: return "HEADER";
+    case Section::Classes: return "CLASSES";
+    case Section::Tables: return "TABLES";
+    case Section::Blocks: return "BLOCKS";
+    case Section::Entities: return "ENTITIES";
+    case Section::Objects: return "OBJECTS";
+    case Section::Other: return "another";
+    case Section::None: break;
+  }
+  return "no";
+}
+
+std::string describe(const Record& r) {
+  std::string s = r.type;
+  if (!r.handle.empty()) s += " handle " + r.handle;
+  s += " (line " + std::to_string(r.line) + ")";
+  return s;
+}
+
+bool is_sub_record(const std::string& type) { return type == "VERTEX" || type == "SEQEND"; }
+
+}  // namespace kerf::formats::dxf
