@@ -24,7 +24,9 @@ struct Tail {
 };
 
 // Links to the tail's first pose (if the blade is not there), follows it with its branches
-// and backs out to that pose. False (and nothing cut) when the link in cannot be made.
+// and backs out to that pose. The branch that ends farthest along the kerf from the tail's
+// start is cut last, after the tail's far end, so that a cut ending here drops the longest
+// retrace. False (and nothing cut) when the link in cannot be made.
 bool cut_i_section(LoopCutter& cut, const Tail& tail);
 
 }  // namespace kerf::planner

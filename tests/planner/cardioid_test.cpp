@@ -71,6 +71,12 @@ TEST(Cardioid, SamePlanHoweverItIsDrawn) {
     for (const auto& u : plan.unreachable) uncut += u.length;
     EXPECT_EQ(plan.status, planner::PlanStatus::Complete) << uncut << " mm unreachable";
     EXPECT_LE(test::distance_to_path(plan, kTip), 1e-6);
+    // The branches by the tip reach farther into the last dead end than its own end, so one
+    // of them is cut last and the plan ends there, lifted instead of backing out.
+    ASSERT_FALSE(plan.path.empty());
+    EXPECT_EQ(plan.path.back().kind, planner::MoveKind::S);
+    EXPECT_GT(plan.path.back().direction, 0);
+    EXPECT_LE(geometry::distance(plan.path.back().points.back().pose.p, kTip), 10.0);
     formats::TrajectoryMeta meta;
     meta.source = "cardioid";
     meta.kerf_version = "test";

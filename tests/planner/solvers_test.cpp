@@ -188,7 +188,9 @@ TEST(SSection, NotchTipIsReachedExactlyFromTheSides) {
 
 TEST(ISection, SlotWallsAreEnteredAndReversedOut) {
   // The slot's walls are dead ends: each is followed in and retraced, never turned in; the
-  // cut ends in the second one, where the blade is lifted instead of backing out.
+  // cut ends in the second one, where the blade is lifted instead of backing out. The first
+  // wall is retraced in full, the second only back to the branch that reaches farthest from
+  // its start, which is cut last: the plan ends at that branch's end, moving forwards.
   const planner::Plan plan = planner::SectionPlanner({}).solve(geometry::build_outline({{slotted_plate(), "slot"}}, {}));
   double into_slot = 0.0, out_of_slot = 0.0;
   for (const planner::PathRun& r : plan.path) {
@@ -196,7 +198,11 @@ TEST(ISection, SlotWallsAreEnteredAndReversedOut) {
     (r.direction > 0 ? into_slot : out_of_slot) += r.length();
   }
   EXPECT_GT(into_slot, 2 * 280.0);
-  EXPECT_NEAR(out_of_slot, 0.5 * into_slot, 0.05 * into_slot);
+  EXPECT_GT(out_of_slot, 0.45 * into_slot);
+  EXPECT_LT(out_of_slot, 0.95 * into_slot);
+  ASSERT_FALSE(plan.path.empty());
+  EXPECT_EQ(plan.path.back().kind, planner::MoveKind::S);
+  EXPECT_GT(plan.path.back().direction, 0);
 }
 
 TEST(Chains, EverySampleOnceAndTailsStartOnTheClosure) {
