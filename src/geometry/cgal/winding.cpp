@@ -22,7 +22,6 @@ using CgalPoint = Kernel::Point_2;
 struct EdgeData {
   int delta = 0;  // +1 per ring edge running left to right (xy order), -1 per edge running back
   int ring = -1;  // the ring they all come from; -2 when several
-  friend bool operator==(const EdgeData&, const EdgeData&) = default;
 };
 struct MergeData {
   EdgeData operator()(const EdgeData& a, const EdgeData& b) const {
