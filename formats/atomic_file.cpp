@@ -1,32 +1,92 @@
 #include "formats/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <set>
+#include <string_view>
 
 namespace kerf::formats {
 namespace {
+namespace fs = std::filesystem;
+
+constexpr std::string_view kTemporaryTag = ".tmp-";
+
 std::string errno_text() { return std::strerror(errno); }
+
+bool is_number(std::string_view s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+bool process_is_gone(pid_t pid) { return ::kill(pid, 0) != 0 && errno == ESRCH; }
+
+// Sweeps each folder once per process: kerf plan writes many files into one folder, and a
+// scan per file would grow with the square of the folder's size.
+void sweep_once(const fs::path& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> swept;
+  std::error_code ec;
+  fs::path key = fs::weakly_canonical(dir, ec);
+  if (ec) key = dir;
+  {
+    const std::lock_guard lock(mutex);
+    if (!swept.insert(key.string()).second) return;
+  }
+  remove_stale_temporaries(dir.string());
+}
 }  // namespace
+
+std::optional<pid_t> temporary_owner(const std::string& filename) {
+  // ".NAME.tmp-PID-N"
+  const std::string_view name(filename);
+  const size_t tag = name.rfind(kTemporaryTag);
+  if (name.size() < 2 || name.front() != '.' || tag == std::string_view::npos || tag < 2) return std::nullopt;
+  const std::string_view rest = name.substr(tag + kTemporaryTag.size());
+  const size_t dash = rest.find('-');
+  if (dash == std::string_view::npos || !is_number(rest.substr(0, dash)) || !is_number(rest.substr(dash + 1)))
+    return std::nullopt;
+  pid_t pid = 0;
+  const auto [end, err] = std::from_chars(rest.data(), rest.data() + dash, pid);
+  if (err != std::errc() || end != rest.data() + dash || pid <= 0) return std::nullopt;
+  return pid;
+}
+
+int remove_stale_temporaries(const std::string& dir) {
+  std::error_code ec;
+  const auto now = fs::file_time_type::clock::now();
+  int removed = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto owner = temporary_owner(it->path().filename().string());
+    std::error_code entry_ec;  // one entry's trouble leaves the rest of the scan going
+    if (!owner || *owner == ::getpid() || !it->is_regular_file(entry_ec) || !process_is_gone(*owner)) continue;
+    const auto changed = it->last_write_time(entry_ec);
+    if (entry_ec || now - changed < kStaleTemporaryAge) continue;
+    if (fs::remove(it->path(), entry_ec)) ++removed;
+  }
+  return removed;
+}
 
 WriteError::WriteError(std::string file, std::string reason)
     : std::runtime_error(file + ": " + reason), file_(std::move(file)), reason_(std::move(reason)) {}
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.filename().empty()) throw WriteError(path, "not a file name");
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  sweep_once(dir);
   static std::atomic<unsigned> counter{0};
   int fd = -1;
   std::string tmp;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     std::string name = ".";
-    name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+    name.append(target.filename().string()).append(kTemporaryTag).append(std::to_string(::getpid()));
     name.append("-").append(std::to_string(counter++));
     tmp = (dir / name).string();
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);

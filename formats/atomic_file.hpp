@@ -1,7 +1,17 @@
 // Writes a whole file under a temporary name in the target's folder, syncs it, then renames
 // it into place: readers see the old file or the new one, never part of one.
+//
+// A writer killed mid-write (SIGKILL, power loss) leaves its temporary file, a hidden
+// ".NAME.tmp-PID-N" beside the target. The first write of a process into a folder removes
+// such leftovers: those whose PID no longer runs and that have not changed for
+// kStaleTemporaryAge (a live writer on another machine sharing the folder keeps touching its
+// file). It does NOT remove anything else, nor leftovers in folders it does not write to.
 #pragma once
 
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -20,5 +30,18 @@ class WriteError : public std::runtime_error {
 
 // Throws WriteError (the target untouched) when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// How long a dead writer's temporary file must have stayed unchanged before it is removed:
+// a file written to in the last seconds may belong to a live writer whose PID this process
+// cannot see (another machine or PID namespace on a shared folder). Pinned by
+// tests/bad/atomic_file_test.cpp.
+inline constexpr std::chrono::seconds kStaleTemporaryAge{10};
+
+// The PID in a temporary file's name (".NAME.tmp-PID-N"), or nothing for any other name.
+std::optional<pid_t> temporary_owner(const std::string& filename);
+
+// Removes the stale temporary files in `dir` (see above); returns how many. Never throws:
+// a file that cannot be removed stays.
+int remove_stale_temporaries(const std::string& dir);
 
 }  // namespace kerf::formats

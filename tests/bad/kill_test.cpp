@@ -1,6 +1,7 @@
 // Nothing lost: `kerf plan` killed with SIGKILL at random moments, 100 times, never leaves a
 // truncated or clobbered output. Every output afterwards is either the old file, untouched, or
-// a complete new one (each file is written under a temporary name and renamed).
+// a complete new one (each file is written under a temporary name and renamed), and the
+// temporary files the kills left behind are gone after the next clean run.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -14,6 +15,9 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <vector>
+
+#include "formats/atomic_file.hpp"
 
 namespace kerf::test {
 namespace {
@@ -30,6 +34,14 @@ std::string slurp(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The hidden temporary files a killed writer left (".NAME.tmp-PID-N").
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& f : fs::directory_iterator(dir))
+    if (formats::temporary_owner(f.path().filename().string())) found.push_back(f.path());
+  return found;
 }
 
 std::map<std::string, std::string> outputs(const fs::path& dir) {
@@ -82,8 +94,12 @@ TEST(NothingLost, SigkillAtRandomMomentsLeavesOldOrCompleteFiles) {
   std::mt19937 rng(kSeed);
   std::uniform_int_distribution<long> when(0, std::max<long>(1, static_cast<long>(run_ms.count())));
   int old_seen = 0, new_seen = 0;
-  const fs::path work = root / "work";
+  const fs::path work = root / "work", leftovers = root / "leftovers";
+  fs::create_directories(leftovers);
   for (int k = 0; k < kKills; ++k) {
+    // Keep what the last kill left behind, for the clean run below.
+    if (fs::exists(work))
+      for (const auto& t : temporaries(work)) fs::rename(t, leftovers / t.filename());
     fs::remove_all(work);
     fs::copy(root / "old", work);
     const pid_t pid = start_plan(work, "90");
@@ -103,6 +119,19 @@ TEST(NothingLost, SigkillAtRandomMomentsLeavesOldOrCompleteFiles) {
   // The kills landed both before and after files were replaced.
   EXPECT_GT(old_seen, 0);
   EXPECT_GT(new_seen, 0);
+
+  // Every temporary file the kills left, back in the folder and aged past the threshold (the
+  // test does not wait that long): the next clean run into the folder removes them all.
+  for (const auto& t : temporaries(work)) fs::rename(t, leftovers / t.filename());
+  const auto left = temporaries(leftovers);
+  for (const auto& t : left) {
+    fs::rename(t, work / t.filename());
+    fs::last_write_time(work / t.filename(), fs::file_time_type::clock::now() - 2 * formats::kStaleTemporaryAge);
+  }
+  RecordProperty("temporaries_left_by_kills", static_cast<int>(left.size()));
+  full_run(work, "90");
+  EXPECT_TRUE(temporaries(work).empty()) << temporaries(work).size() << " of " << left.size() << " remain";
+  EXPECT_EQ(outputs(work), new_files);
   fs::remove_all(root);
 }
 
