@@ -4,8 +4,14 @@
 // kerf_view must not link the geometry library; so it is a template over any point type with
 // double members x and y, brace-constructible as P{x, y}. It does NOT offset, resample or
 // orient loops.
+//
+// Use: ArcTable<P> arc(loop) once per loop (O(n): the running length at every vertex), then
+// arc.point_at(s) and arc.stretch(s0, s1, length) as often as needed (O(log n) to find the
+// place, plus the points returned). The free functions build a table for one query: fine for
+// a few, not for one per section of a large loop.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -21,58 +27,88 @@ double distance(const P& a, const P& b) {
 }
 
 template <class P>
+class ArcTable {
+ public:
+  // The loop must outlive the table.
+  explicit ArcTable(const std::vector<P>& loop) : loop_(&loop), at_(loop.size() + 1, 0.0) {
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) at_[i + 1] = at_[i] + distance(loop[i], loop[(i + 1) % n]);
+  }
+
+  double perimeter() const { return at_.back(); }
+
+  // The point at arc length s from the first vertex, wrapping both ways.
+  P point_at(double s) const {
+    const std::vector<P>& loop = *loop_;
+    if (loop.empty()) return P{0.0, 0.0};
+    const double per = perimeter();
+    if (per <= 0.0) return loop.front();
+    s = wrap(s);
+    // The first edge that ends at or past s and has a length.
+    size_t i = static_cast<size_t>(std::lower_bound(at_.begin() + 1, at_.end(), s) - at_.begin()) - 1;
+    const size_t n = loop.size();
+    while (i < n && !(at_[i + 1] > at_[i])) ++i;
+    if (i >= n) return loop.front();
+    const P a = loop[i], b = loop[(i + 1) % n];
+    const double d = distance(a, b);
+    const double t = std::clamp(s - at_[i], 0.0, d);
+    return P{a.x + (t / d) * (b.x - a.x), a.y + (t / d) * (b.y - a.y)};
+  }
+
+  // The loop from s0 to s1 with both ends on it (s1 < s0 wraps past the first vertex). Equal
+  // ends give the whole loop when `length` (the section's own, mm) is over half the
+  // perimeter, else the two equal end points. Empty for a loop of fewer than two points or
+  // no length.
+  std::vector<P> stretch(double s0, double s1, double length) const {
+    std::vector<P> out;
+    const std::vector<P>& loop = *loop_;
+    if (loop.size() < 2) return out;
+    const double per = perimeter();
+    if (per <= 0.0) return out;
+    s0 = wrap(s0);
+    double span = wrap(s1) - s0;
+    if (span < 0.0) span += per;
+    if (span <= kEqualEndsShare * per) span = length > 0.5 * per ? per : 0.0;
+    const double end = s0 + span;
+    out.push_back(point_at(s0));
+    // The vertices strictly inside (s0, end), twice round at most: vertex j (1 <= j <= 2n)
+    // lies at at_[j] on the first round, per + at_[j - n] on the second.
+    const size_t n = loop.size();
+    const auto along = [&](size_t j) { return j <= n ? at_[j] : per + at_[j - n]; };
+    size_t lo = 1, hi = 2 * n + 1;  // the first j with along(j) > s0
+    while (lo < hi) {
+      const size_t mid = lo + (hi - lo) / 2;
+      if (along(mid) > s0) hi = mid;
+      else lo = mid + 1;
+    }
+    for (size_t j = lo; j <= 2 * n && along(j) < end; ++j) out.push_back(loop[j % n]);
+    out.push_back(point_at(end));
+    return out;
+  }
+
+ private:
+  double wrap(double s) const {
+    s = std::fmod(s, perimeter());
+    return s < 0.0 ? s + perimeter() : s;
+  }
+
+  const std::vector<P>* loop_;
+  std::vector<double> at_;  // at_[i]: arc length from vertex 0 to vertex i; at_[n]: perimeter
+};
+
+template <class P>
 double perimeter(const std::vector<P>& loop) {
-  double len = 0.0;
-  for (size_t i = 0; i < loop.size(); ++i) len += distance(loop[i], loop[(i + 1) % loop.size()]);
-  return len;
+  return ArcTable<P>(loop).perimeter();
 }
 
-// The point at arc length s from the first vertex, wrapping both ways.
 template <class P>
 P point_at(const std::vector<P>& loop, double s) {
-  if (loop.empty()) return P{0.0, 0.0};
-  const double per = perimeter(loop);
-  if (per <= 0.0) return loop.front();
-  s = std::fmod(s, per);
-  if (s < 0.0) s += per;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const P a = loop[i], b = loop[(i + 1) % loop.size()];
-    const double d = distance(a, b);
-    if (s <= d && d > 0.0) return P{a.x + (s / d) * (b.x - a.x), a.y + (s / d) * (b.y - a.y)};
-    s -= d;
-  }
-  return loop.front();
+  return ArcTable<P>(loop).point_at(s);
 }
 
-// The loop from s0 to s1 with both ends on it (s1 < s0 wraps past the first vertex). Equal
-// ends give the whole loop when `length` (the section's own, mm) is over half the perimeter,
-// else the two equal end points. Empty for a loop of fewer than two points or no length.
 template <class P>
 std::vector<P> stretch(const std::vector<P>& loop, double s0, double s1, double length) {
-  std::vector<P> out;
-  if (loop.size() < 2) return out;
-  const double per = perimeter(loop);
-  if (per <= 0.0) return out;
-  const auto wrap = [per](double s) {
-    s = std::fmod(s, per);
-    return s < 0.0 ? s + per : s;
-  };
-  s0 = wrap(s0);
-  double span = wrap(s1) - s0;
-  if (span < 0.0) span += per;
-  if (span <= kEqualEndsShare * per) span = length > 0.5 * per ? per : 0.0;
-  out.push_back(point_at(loop, s0));
-  // The vertices strictly inside (s0, s0 + span), twice round at most.
-  double acc = 0.0;
-  const size_t n = loop.size();
-  for (size_t k = 0; k < 2 * n && acc < s0 + span; ++k) {
-    const P a = loop[k % n], b = loop[(k + 1) % n];
-    const double next = acc + distance(a, b);
-    if (next > s0 && next < s0 + span) out.push_back(b);
-    acc = next;
-  }
-  out.push_back(point_at(loop, s0 + span));
-  return out;
+  return ArcTable<P>(loop).stretch(s0, s1, length);
 }
 
 }  // namespace kerf::exporters::loop_arc

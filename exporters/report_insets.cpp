@@ -2,6 +2,7 @@
 #include "exporters/report_insets.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "exporters/report_map.hpp"
 
@@ -42,12 +43,15 @@ std::vector<Detail> find_details(const ReportInput& in, const Xform& t) {
     it.unreachable_count = 1;
     if (!it.box.empty()) items.push_back(it);
   }
+  std::vector<std::optional<LoopArc>> arcs(in.loops.size());  // built for loops with S sections
   for (const auto& s : in.sections) {
     // Only saw-tooth sections that are cut: their branches are what needs a closer look.
     if (s.type != 'S' || s.order < 0 || s.loop < 0 || static_cast<size_t>(s.loop) >= in.loops.size()) continue;
+    std::optional<LoopArc>& arc = arcs[static_cast<size_t>(s.loop)];
+    if (!arc) arc.emplace(in.loops[static_cast<size_t>(s.loop)].points);
     Item it;
     // The section itself, not its branches: they reach far back along the neighbours.
-    add_points(it.box, stretch(in.loops[static_cast<size_t>(s.loop)].points, s.s0, s.s1, s.length));
+    add_points(it.box, arc->stretch(s.s0, s.s1, s.length));
     it.saw_tooth = 1;
     if (!it.box.empty()) items.push_back(it);
   }

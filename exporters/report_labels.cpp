@@ -138,9 +138,9 @@ void MapPainter::order_badges() {
   std::sort(cut.begin(), cut.end(), [](auto* a, auto* b) { return a->order < b->order; });
   constexpr double kR = 6.5;
   for (const ReportSection* s : cut) {
-    const Polyline& loop = *loop_points(s->loop);
-    const double mid = s->s0 + 0.5 * section_span(*s, loop);
-    const Point on = t_(point_at(loop, mid));
+    const LoopArc& loop = arc(s->loop);
+    const double mid = s->s0 + 0.5 * section_span(*s, loop.perimeter());
+    const Point on = t_(loop.point_at(mid));
     if (!visible(on)) continue;
     const Point u = page_tangent(loop, mid, t_);
     // Waste lies right of the loop's direction (outer CCW, holes CW); right is (-u.y, u.x)

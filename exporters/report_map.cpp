@@ -6,16 +6,14 @@
 
 namespace kerf::exporters::detail {
 
-Point page_tangent(const Polyline& loop, double s, const Xform& t) {
+Point page_tangent(const LoopArc& loop, double s, const Xform& t) {
   const double ds = std::max(0.5 / t.scale, 1e-6);
-  const Point a = t(point_at(loop, s - ds)), b = t(point_at(loop, s + ds));
+  const Point a = t(loop.point_at(s - ds)), b = t(loop.point_at(s + ds));
   const double d = geometry::distance(a, b);
   return d > 0.0 ? (b - a) * (1.0 / d) : Point{1.0, 0.0};
 }
 
-double section_span(const ReportSection& s, const Polyline& loop) {
-  double per = 0.0;
-  for (size_t i = 0; i < loop.size(); ++i) per += geometry::distance(loop[i], loop[(i + 1) % loop.size()]);
+double section_span(const ReportSection& s, double per) {
   if (per <= 0.0) return 0.0;
   double span = std::fmod(s.s1 - s.s0, per);
   if (span < 0.0) span += per;
@@ -122,9 +120,8 @@ void MapPainter::section_bands() {
   for (char type : {'O', 'I', 'C', 'S'})
     for (const auto& s : in_.sections) {
       if (s.type != type) continue;
-      const Polyline* loop = loop_points(s.loop);
-      if (!loop) continue;
-      Polyline page = to_page(stretch(*loop, s.s0, s.s1, s.length), t_, false);
+      if (!loop_points(s.loop)) continue;
+      Polyline page = to_page(arc(s.loop).stretch(s.s0, s.s1, s.length), t_, false);
       if (page.size() == 1) page.push_back(page.front());
       line(page, type_colour(s.type), kBandWidth);
     }

@@ -12,16 +12,20 @@
 #include <string>
 #include <vector>
 
+#include "exporters/loop_arc.hpp"
 #include "exporters/report_cairo.hpp"
 #include "exporters/report_ink.hpp"
 
 namespace kerf::exporters::detail {
 
-// Direction of the loop at arc length s, in page units (unit vector, y down).
-Point page_tangent(const Polyline& loop, double s, const Xform& t);
+using LoopArc = loop_arc::ArcTable<Point>;
 
-// Arc length a section spans on its loop (the whole loop for a full-loop section).
-double section_span(const ReportSection& s, const Polyline& loop);
+// Direction of the loop at arc length s, in page units (unit vector, y down).
+Point page_tangent(const LoopArc& loop, double s, const Xform& t);
+
+// Arc length a section spans on its loop of this perimeter (the whole loop for a full-loop
+// section).
+double section_span(const ReportSection& s, double perimeter);
 
 // A scale bar at (x, y): the longest 1, 2 or 5 x 10^k mm that fits in `max_w` pt.
 void scale_bar(cairo_t* cr, const Xform& t, double x, double y, double max_w, bool print_ratio);
@@ -29,7 +33,7 @@ void scale_bar(cairo_t* cr, const Xform& t, double x, double y, double max_w, bo
 class MapPainter {
  public:
   MapPainter(cairo_t* cr, const ReportInput& in, const Xform& t, InkGrid& grid, Rect view)
-      : cr_(cr), in_(in), t_(t), grid_(grid), view_(view) {}
+      : cr_(cr), in_(in), t_(t), grid_(grid), view_(view), arcs_(in.loops.size()) {}
 
   // Section colours go over the paths: on the curve a forward path is the band's own colour
   // anyway, reverse moves sit beside it, and however busy the cutting, the type of every
@@ -49,6 +53,13 @@ class MapPainter {
     if (loop < 0 || static_cast<size_t>(loop) >= in_.loops.size()) return nullptr;
     const Polyline& p = in_.loops[static_cast<size_t>(loop)].points;
     return p.size() >= 2 ? &p : nullptr;
+  }
+  // The arc-length table of a loop that loop_points() gives, built on first use: sections
+  // and badges look up many places on one loop, each in O(log n).
+  const LoopArc& arc(int loop) {
+    std::optional<LoopArc>& a = arcs_[static_cast<size_t>(loop)];
+    if (!a) a.emplace(in_.loops[static_cast<size_t>(loop)].points);
+    return *a;
   }
 
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
@@ -87,6 +98,7 @@ class MapPainter {
   Rect view_;
   std::vector<Rect> taken_;  // labels and badges placed, and keep-out boxes
   ReportPlacement* record_ = nullptr;
+  std::vector<std::optional<LoopArc>> arcs_;  // by loop index, see arc()
 };
 
 }  // namespace kerf::exporters::detail

@@ -98,8 +98,10 @@ std::vector<SourceLoop> unite(const std::vector<const SourceLoop*>& parts) {
   return out;
 }
 
-// The region of every filled element (by its own rule) and of the line art, united.
-std::vector<SourceLoop> filled_region(const std::vector<SourceLoop>& loops) {
+// The region of every filled element (by its own rule) and of the line art, united. With
+// `known` None, no loops meet: nor do the loops of each element's region, which are some of
+// them, whole.
+std::vector<SourceLoop> filled_region(const std::vector<SourceLoop>& loops, cgal::RingContacts known) {
   std::map<int, std::vector<size_t>> groups;  // element -> its loops; line art under -1
   for (size_t i = 0; i < loops.size(); ++i)
     groups[loops[i].fill == Fill::Outline ? -1 : loops[i].group].push_back(i);
@@ -110,13 +112,13 @@ std::vector<SourceLoop> filled_region(const std::vector<SourceLoop>& loops) {
     for (size_t i : members) own.push_back(loops[i].points);
     const Fill fill = loops[members.front()].fill;
     const WindingRule rule = fill == Fill::Outline ? WindingRule::EvenOdd : rule_of(fill);
-    for (cgal::WindingLoop& w : cgal::winding_boundary(own, rule)) {
+    for (cgal::WindingLoop& w : cgal::winding_boundary(own, rule, known)) {
       names.push_back(loops[members[w.source >= 0 ? static_cast<size_t>(w.source) : 0]].origin);
       rings.push_back(std::move(w.points));
     }
   }
   std::vector<SourceLoop> out;
-  for (cgal::WindingLoop& w : cgal::winding_boundary(rings, WindingRule::Positive)) {
+  for (cgal::WindingLoop& w : cgal::winding_boundary(rings, WindingRule::Positive, known)) {
     std::string origin = w.source >= 0 ? names[static_cast<size_t>(w.source)] : "filled region";
     out.push_back({std::move(w.points), std::move(origin)});
   }
@@ -216,7 +218,7 @@ Resolution resolve_loops(std::vector<SourceLoop> loops, LoopMode mode, const Tol
   }
   const size_t before = loops.size();
   const size_t merged = unite_crossing_line_art(loops, contacts);
-  if (filled) loops = filled_region(loops);
+  if (filled) loops = filled_region(loops, contacts.none() ? cgal::RingContacts::None : cgal::RingContacts::Unknown);
   if (touching) {
     res.warnings.push_back("merged " + std::to_string(touching && merged == 0 ? before : merged) +
                            " loops that cross or touch (first near " + at_text(first_contact(contacts)) +

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "exporters/loop_arc.hpp"
 #include "exporters/plan_json.hpp"
 #include "report_support.hpp"
 #include "tests/support/tolerances.hpp"
@@ -41,6 +42,43 @@ TEST(ReportStretch, FollowsTheLoopAndWrapsPastTheFirstVertex) {
   // Equal ends: the whole loop for a long section, nothing for a short one.
   EXPECT_NEAR(perimeter(exporters::stretch(sq, 0.0, 0.0, 40.0)), 40.0, kTightRelative);
   EXPECT_EQ(exporters::stretch(sq, 3.0, 3.0, 0.0).size(), 2u);
+}
+
+// The walk along the loop that ArcTable replaced: every query from the first vertex.
+Point walked_point_at(const Polyline& loop, double s) {
+  double per = 0.0;
+  for (size_t i = 0; i < loop.size(); ++i) per += geometry::distance(loop[i], loop[(i + 1) % loop.size()]);
+  s = std::fmod(s, per);
+  if (s < 0.0) s += per;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Point a = loop[i], b = loop[(i + 1) % loop.size()];
+    const double d = geometry::distance(a, b);
+    if (s <= d && d > 0.0) return a + (s / d) * (b - a);
+    s -= d;
+  }
+  return loop.front();
+}
+
+TEST(ReportStretch, ArcTableAgreesWithAWalkAlongTheLoop) {
+  // A wobbly ring with a repeated vertex (an edge of no length) and uneven edges.
+  Polyline loop;
+  for (int i = 0; i < 200; ++i) {
+    const double a = 2.0 * M_PI * i / 200.0, r = 50.0 + 7.0 * std::sin(13.0 * a);
+    loop.push_back({r * std::cos(a), r * std::sin(a)});
+    if (i == 57) loop.push_back(loop.back());
+  }
+  const exporters::loop_arc::ArcTable<Point> arc(loop);
+  const double per = arc.perimeter();
+  EXPECT_NEAR(per, perimeter(loop), kTightRelative * per);
+  for (int k = -50; k < 450; ++k) {
+    const double s = per * k / 173.0;
+    const Point want = walked_point_at(loop, s), got = arc.point_at(s);
+    EXPECT_NEAR(got.x, want.x, 1e-9 * per) << s;
+    EXPECT_NEAR(got.y, want.y, 1e-9 * per) << s;
+    // A stretch holds every vertex it passes, in order, between its two end points.
+    const Polyline st = arc.stretch(s, s + 0.3 * per, 0.3 * per);
+    EXPECT_NEAR(perimeter(st) - geometry::distance(st.front(), st.back()), 0.3 * per, 1e-9 * per) << s;
+  }
 }
 
 TEST(ReportColours, AreThePapersColours) {

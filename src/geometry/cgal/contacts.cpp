@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -42,6 +43,10 @@ Point meeting_point(const Kernel::Segment_2& s, const Kernel::Segment_2& t) {
 
 }  // namespace
 
+bool Contacts::none() const {
+  return pairs.empty() && !flat_triangle && std::find(self.begin(), self.end(), true) == self.end();
+}
+
 Contacts find_contacts(const std::vector<Polyline>& rings) {
   Contacts out;
   out.self.assign(rings.size(), false);
@@ -49,6 +54,7 @@ Contacts find_contacts(const std::vector<Polyline>& rings) {
   std::vector<Box> boxes;
   for (size_t r = 0; r < rings.size(); ++r) {
     const size_t n = rings[r].size();
+    if (n == 3 && CGAL::collinear(at(rings[r], 0), at(rings[r], 1), at(rings[r], 2))) out.flat_triangle = true;
     for (size_t i = 0; i < n; ++i) {
       const CgalPoint a = at(rings[r], i), b = at(rings[r], i + 1);
       boxes.emplace_back(a.bbox() + b.bbox(), EdgeId{r, i});

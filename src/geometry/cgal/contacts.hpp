@@ -22,6 +22,11 @@ struct Contacts {
   };
   std::vector<Pair> pairs;
   std::vector<Point> self_at;  // a point of each self-contact (meaningful where self[r])
+  // Some ring of three points lies on one line, so its edges overlap. Not in `self`: such a
+  // ring encloses nothing, and build_outline refuses it; but its edges do meet.
+  bool flat_triangle = false;
+  // No two edges meet except consecutive edges of a ring at the vertex they share.
+  bool none() const;
 };
 
 // Rings are closed (the first point is not repeated) and have no zero-length edges.

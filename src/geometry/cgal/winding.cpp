@@ -1,22 +1,20 @@
 // Region boundaries by winding number over an exact CGAL arrangement (winding.hpp).
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_non_caching_segment_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <deque>
 #include <limits>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "geometry/cgal/winding.hpp"
 
 namespace kerf::geometry::cgal {
 namespace {
-
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using CgalPoint = Kernel::Point_2;
 
 // What an arrangement edge remembers of the ring edges lying on it.
 struct EdgeData {
@@ -29,10 +27,27 @@ struct MergeData {
   }
 };
 
-using BaseTraits = CGAL::Arr_segment_traits_2<Kernel>;
-using Traits = CGAL::Arr_curve_data_traits_2<BaseTraits, EdgeData, MergeData>;
-using Dcel = CGAL::Arr_face_extended_dcel<Traits, int>;
-using Arrangement = CGAL::Arrangement_2<Traits, Dcel>;
+// Rings that may cross: an exact arrangement, crossing points constructed exactly.
+struct Crossing {
+  using Base = CGAL::Arr_segment_traits_2<CGAL::Exact_predicates_exact_constructions_kernel>;
+  using Traits = CGAL::Arr_curve_data_traits_2<Base, EdgeData, MergeData>;
+  using BaseInput = Base::Curve_2;
+  using Input = Traits::Curve_2;
+  template <class Arr, class It>
+  static void insert(Arr& arr, It first, It last) { CGAL::insert(arr, first, last); }
+};
+// Rings known to meet only where consecutive edges share a vertex: no point is constructed,
+// so exact predicates on the doubles suffice (CGAL's non-caching segment traits on Epick,
+// which use the kernel's predicates on the endpoints) and the sweep tests no intersections.
+struct Simple {
+  using Base = CGAL::Arr_non_caching_segment_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;
+  using Traits = CGAL::Arr_curve_data_traits_2<Base, EdgeData, MergeData>;
+  using BaseInput = Base::X_monotone_curve_2;
+  using Input = Traits::X_monotone_curve_2;
+  template <class Arr, class It>
+  static void insert(Arr& arr, It first, It last) { CGAL::insert_non_intersecting_curves(arr, first, last); }
+};
+
 constexpr int kUnset = std::numeric_limits<int>::min();
 
 bool inside_by(WindingRule rule, int w) {
@@ -44,34 +59,15 @@ bool inside_by(WindingRule rule, int w) {
   return false;
 }
 
-}  // namespace
-
-std::vector<WindingLoop> positive_winding_boundary(const std::vector<Polyline>& rings) {
-  return winding_boundary(rings, WindingRule::Positive);
-}
-
-std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule) {
-  std::vector<Traits::Curve_2> curves;
-  for (size_t r = 0; r < rings.size(); ++r) {
-    const Polyline& ring = rings[r];
-    for (size_t i = 0; i < ring.size(); ++i) {
-      const Point a = ring[i], b = ring[(i + 1) % ring.size()];
-      if (a == b) continue;
-      const bool rightward = a.x < b.x || (a.x == b.x && a.y < b.y);
-      curves.emplace_back(BaseTraits::Curve_2(CgalPoint(a.x, a.y), CgalPoint(b.x, b.y)),
-                          EdgeData{rightward ? 1 : -1, static_cast<int>(r)});
-    }
-  }
-  Arrangement arr;
-  CGAL::insert(arr, curves.begin(), curves.end());
-
-  // Winding numbers by a walk over faces from the unbounded one (winding 0). Crossing an
-  // edge from its left face to its right face lowers the winding by the edges' signed count.
+// Winding numbers by a walk over faces from the unbounded one (winding 0). Crossing an edge
+// from its left face to its right face lowers the winding by the edges' signed count.
+template <class Arrangement>
+void set_windings(Arrangement& arr) {
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) f->set_data(kUnset);
-  std::deque<Arrangement::Face_handle> todo;
+  std::deque<typename Arrangement::Face_handle> todo;
   arr.unbounded_face()->set_data(0);
   todo.push_back(arr.unbounded_face());
-  auto visit_ccb = [&](Arrangement::Halfedge_handle first, int w) {
+  auto visit_ccb = [&](typename Arrangement::Halfedge_handle first, int w) {
     auto h = first;
     do {
       const EdgeData& d = h->curve().data();
@@ -91,15 +87,35 @@ std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, Wi
     for (auto c = f->outer_ccbs_begin(); c != f->outer_ccbs_end(); ++c) visit_ccb(*c, w);
     for (auto c = f->inner_ccbs_begin(); c != f->inner_ccbs_end(); ++c) visit_ccb(*c, w);
   }
+}
 
-  auto inside = [rule](Arrangement::Face_handle f) { return inside_by(rule, f->data()); };
-  auto on_boundary = [&](Arrangement::Halfedge_handle h) {
-    return inside(h->face()) && !inside(h->twin()->face());
-  };
+template <class Kind>
+std::vector<WindingLoop> boundary(const std::vector<Polyline>& rings, WindingRule rule) {
+  using Point2 = typename Kind::Base::Point_2;
+  using Arrangement = CGAL::Arrangement_2<typename Kind::Traits, CGAL::Arr_face_extended_dcel<typename Kind::Traits, int>>;
+  std::vector<typename Kind::Input> curves;
+  for (size_t r = 0; r < rings.size(); ++r) {
+    const Polyline& ring = rings[r];
+    for (size_t i = 0; i < ring.size(); ++i) {
+      const Point a = ring[i], b = ring[(i + 1) % ring.size()];
+      if (a == b) continue;
+      const bool rightward = a.x < b.x || (a.x == b.x && a.y < b.y);
+      curves.emplace_back(typename Kind::BaseInput(Point2(a.x, a.y), Point2(b.x, b.y)),
+                          EdgeData{rightward ? 1 : -1, static_cast<int>(r)});
+    }
+  }
+  Arrangement arr;
+  Kind::insert(arr, curves.begin(), curves.end());
+  set_windings(arr);
+
+  using Halfedge = typename Arrangement::Halfedge_handle;
+  auto inside = [rule](typename Arrangement::Face_handle f) { return inside_by(rule, f->data()); };
+  auto on_boundary = [&](Halfedge h) { return inside(h->face()) && !inside(h->twin()->face()); };
   std::vector<WindingLoop> out;
   std::unordered_set<const void*> done;
+  done.reserve(arr.number_of_halfedges());
   for (auto e = arr.halfedges_begin(); e != arr.halfedges_end(); ++e) {
-    Arrangement::Halfedge_handle h = e;
+    Halfedge h = e;
     if (!on_boundary(h) || done.count(&*h)) continue;
     WindingLoop loop;
     int source = h->curve().data().ring;
@@ -118,6 +134,16 @@ std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, Wi
     out.push_back(std::move(loop));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<WindingLoop> positive_winding_boundary(const std::vector<Polyline>& rings) {
+  return winding_boundary(rings, WindingRule::Positive);
+}
+
+std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule, RingContacts contacts) {
+  return contacts == RingContacts::None ? boundary<Simple>(rings, rule) : boundary<Crossing>(rings, rule);
 }
 
 }  // namespace kerf::geometry::cgal

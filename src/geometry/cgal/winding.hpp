@@ -23,6 +23,13 @@ enum class WindingRule {
 // crossing points rounded to double; collinear vertices are kept. Edges where the region is
 // on both sides or on neither (spikes, overlapping edges that cancel) vanish. Where the region
 // touches itself at a point, that vertex appears in two loops (or twice in one).
-std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule);
+//
+// RingContacts::None is a promise that no two edges meet except consecutive edges of one ring
+// at the vertex they share (no crossing, touching, overlap or fold-back; cgal::find_contacts
+// finds none): the arrangement is then built without intersection tests or exact
+// constructions, with the same result, much faster. A broken promise gives a wrong region.
+enum class RingContacts { Unknown, None };
+std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule,
+                                          RingContacts contacts = RingContacts::Unknown);
 
 }  // namespace kerf::geometry::cgal

@@ -1,0 +1,84 @@
+// winding_boundary's fast path for rings that do not meet (RingContacts::None: inexact
+// constructions, no intersection tests) against the exact arrangement: the same loops, in the
+// same order, from the same first vertex. Rings on a half-unit grid, so that vertices share x
+// or y, edges are vertical and points are collinear.
+#include "geometry/cgal/winding.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "geometry/cgal/contacts.hpp"
+
+using kerf::geometry::Point;
+using kerf::geometry::Polyline;
+using namespace kerf::geometry::cgal;
+
+namespace {
+
+// A star-shaped ring round (cx, cy) with radii in [r0, r1]: simple, rounded to the grid.
+Polyline star(std::mt19937& rng, double cx, double cy, double r0, double r1) {
+  std::uniform_real_distribution<double> radius(r0, r1), turn(0.0, 2.0 * M_PI);
+  std::uniform_int_distribution<int> count(3, 12);
+  std::vector<double> angles(static_cast<size_t>(count(rng)));
+  for (double& a : angles) a = turn(rng);
+  std::sort(angles.begin(), angles.end());
+  Polyline ring;
+  for (double a : angles) {
+    const double r = radius(rng);
+    const Point p{std::round(2.0 * (cx + r * std::cos(a))) / 2.0, std::round(2.0 * (cy + r * std::sin(a))) / 2.0};
+    if (ring.empty() || p != ring.back()) ring.push_back(p);
+  }
+  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  return ring;
+}
+
+// Groups of nested stars (each ring well inside the next), reversed or rotated at random.
+// An outer star of few points often cuts through the inner ones (long chords): such cases
+// break the promise and are left out.
+std::vector<Polyline> nested_stars(std::mt19937& rng) {
+  std::uniform_int_distribution<int> groups(1, 3), depth(1, 3), cell(0, 3), coin(0, 1), shift(0, 11);
+  std::vector<Polyline> rings;
+  for (int g = groups(rng); g > 0; --g) {
+    const double cx = 100.0 * g, cy = 100.0 * cell(rng);  // groups apart, rows often shared
+    for (int d = depth(rng); d > 0; --d) {
+      Polyline r = star(rng, cx, cy, 14.0 * d - 6.0, 14.0 * d);
+      if (coin(rng)) std::reverse(r.begin(), r.end());
+      std::rotate(r.begin(), r.begin() + shift(rng) % static_cast<long>(r.size()), r.end());
+      rings.push_back(std::move(r));
+    }
+  }
+  return rings;
+}
+
+}  // namespace
+
+TEST(WindingBoundary, FastPathForRingsThatDoNotMeetIsTheExactOne) {
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const std::vector<Polyline> rings = nested_stars(rng);
+    if (std::any_of(rings.begin(), rings.end(), [](const Polyline& r) { return r.size() < 3; })) continue;
+    if (!find_contacts(rings).none()) continue;  // the promise must hold
+    for (WindingRule rule : {WindingRule::Positive, WindingRule::NonZero, WindingRule::EvenOdd}) {
+      SCOPED_TRACE(k);
+      const auto exact = winding_boundary(rings, rule, RingContacts::Unknown);
+      const auto fast = winding_boundary(rings, rule, RingContacts::None);
+      ASSERT_EQ(fast.size(), exact.size());
+      for (size_t i = 0; i < exact.size(); ++i) {
+        EXPECT_EQ(fast[i].source, exact[i].source);
+        EXPECT_EQ(fast[i].points, exact[i].points);
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);  // 600 with this seed: enough cases keep their promise
+}
+
+TEST(WindingBoundary, ContactsKnowFlatTriangles) {
+  EXPECT_FALSE(find_contacts({{{0, 0}, {1, 0}, {2, 0}}}).none());
+  EXPECT_TRUE(find_contacts({{{0, 0}, {1, 0}, {1, 1}}}).none());
+  EXPECT_FALSE(find_contacts({{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{4, 0}, {8, 0}, {8, 4}}}).none());
+}
