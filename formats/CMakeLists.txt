@@ -2,7 +2,7 @@
 # The error type and file digests: no geometry, so kerf-run, kerf-sim and kerf diff link
 # kerf's own formats without CGAL.
 kerf_library(kerf_format_base
-  SOURCES input_error.cpp digest.cpp isolated_call.cpp size_limit.cpp
+  SOURCES input_error.cpp digest.cpp isolated_call.cpp size_limit.cpp read_file.cpp
   PRIVATE_DEPS OpenSSL::Crypto)
 
 kerf_library(kerf_format_common
@@ -17,8 +17,11 @@ kerf_library(kerf_format_dxf
   PUBLIC_DEPS kerf_format_common
   PRIVATE_DEPS PkgConfig::DXFLIB)
 
+# The SVG reader: the entry (svg_reader.cpp) and its parts under svg/, one job a file. svg++'s
+# templates are instantiated in svg/traversal.cpp alone.
 kerf_library(kerf_format_svg
-  SOURCES svg_reader.cpp
+  SOURCES svg_reader.cpp svg/text.cpp svg/element.cpp svg/viewport.cpp svg/document.cpp
+          svg/node.cpp svg/emit.cpp svg/traversal.cpp
   PUBLIC_DEPS kerf_format_common
   PRIVATE_DEPS kerf_dep_svgpp)
 

@@ -7,13 +7,9 @@
 //     finish_outline.
 // This file reads the file's bytes, runs the passes in order and says why when nothing is left
 // to cut.
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +17,7 @@
 #include "formats/dxf/collector.hpp"
 #include "formats/dxf/scanner.hpp"
 #include "formats/dxf/units.hpp"
+#include "formats/read_file.hpp"
 #include "formats/readers.hpp"
 
 namespace kerf::formats {
@@ -36,12 +33,7 @@ std::string read_text(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a drawing");
   const auto size = fs::file_size(path, ec);
   if (!ec && size > kMaxFileBytes) throw InputError(path, "", "the file is larger than 1 GiB");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot be read: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return s.str();
+  return read_file_bytes(path, {"is a directory, not a drawing", "cannot be read: ", "read error"});
 }
 
 void check_tolerances(const std::string& path, const geometry::Tolerances& tol) {

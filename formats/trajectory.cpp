@@ -1,15 +1,12 @@
 #include "formats/trajectory.hpp"
 
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string_view>
+
+#include "formats/read_file.hpp"
 
 namespace kerf::formats {
 namespace {
@@ -175,14 +172,7 @@ TrajectoryRow parse_row(const std::string& path, size_t line_no, std::string_vie
 }
 
 std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not a trajectory file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return s.str();
+  return read_file_bytes(path, {"is a directory, not a trajectory file", "cannot open: ", "read error"});
 }
 
 // ---- writing ----

@@ -1,0 +1,143 @@
+// Node::emit: an element's subpaths flattened and mapped to mm, then handed to Shared::pieces
+// as closed loops (filled elements, and closed line art) or open chains (line art with
+// --open-chains skip); an open subpath of line art is otherwise an error naming the element.
+// Curves are flattened in the element's own coordinates to tol.chord over the stretch of its
+// transform into mm (the rule in svg_reader.cpp's header). It does NOT decide whether an element
+// is drawn (Node::on_exit_element) or chain pieces into loops (finish_outline).
+#include <algorithm>
+#include <cmath>
+
+#include "formats/svg/node.hpp"
+#include "formats/svg/text.hpp"
+#include "geometry/flatten.hpp"
+
+namespace kerf::formats::svg {
+namespace {
+
+// A circular arc of the larger radius, squeezed along the other axis into the ellipse: the
+// squeeze never lengthens anything, so chords stay within local_tol. (geometry::flatten_ellipse
+// sizes its steps for the tightest radius b^2/a, which lets the chord error at the ends of the
+// major axis grow to tol * (a/b)^2.)
+Polyline flatten_elliptical_arc(const Segment& s, double local_tol) {
+  const double r = std::max(s.rx, s.ry);
+  const double c = std::cos(s.phi), sn = std::sin(s.phi);
+  const double kx = s.rx / r, ky = s.ry / r;
+  const Affine squeeze{c * kx, sn * kx, -sn * ky, c * ky, s.centre.x, s.centre.y};
+  Polyline part = geometry::flatten_arc({0, 0}, r, s.theta, s.sweep, local_tol);
+  for (Point& q : part) q = squeeze.apply(q);
+  return part;
+}
+
+// The subpath as a polyline in the element's user space, each command ending exactly where the
+// next starts.
+Polyline flatten_subpath(const Subpath& sp, double local_tol) {
+  Polyline local{sp.start};
+  for (const Segment& s : sp.segments) {
+    const Point from = local.back();
+    Polyline part;
+    switch (s.kind) {
+      case Segment::Line:
+        local.push_back(s.end);
+        continue;
+      case Segment::Quad:
+        part = geometry::flatten_quadratic(from, s.p1, s.end, local_tol);
+        break;
+      case Segment::Cubic:
+        part = geometry::flatten_cubic(from, s.p1, s.p2, s.end, local_tol);
+        break;
+      case Segment::Arc:
+        part = flatten_elliptical_arc(s, local_tol);
+        break;
+    }
+    part.back() = s.end;  // exactly where the next command starts
+    local.insert(local.end(), part.begin() + 1, part.end());
+  }
+  return local;
+}
+
+}  // namespace
+
+// Flattens the element's subpaths and hands the closed ones to Shared::pieces.
+void Node::emit() {
+  const Frame& fr = shared_->frame;
+  const Affine to_mm = Affine{fr.sx, 0, 0, -fr.sy, 0, 0} * ctm_;
+  const double stretch = to_mm.stretch();
+  if (!std::isfinite(stretch) || !std::isfinite(to_mm.det()))
+    throw error("transform scales beyond what a number holds");
+  if (to_mm.det() == 0) {
+    shared_->skip("elements with a degenerate transform (scale 0) draw nothing", xml_);
+    return;
+  }
+  const double local_tol = shared_->options->tol.chord / stretch;
+
+  // A filled element is a region (SVG fills an open subpath as if closed); fill="none" makes
+  // its subpaths line art, nested by depth like a DXF's loops.
+  Style style;
+  style.filled = !unfilled_ && local_name(xml_) != "line" &&  // a line has no inside
+                 shared_->options->loops == geometry::LoopMode::Region;
+  style.fill = !style.filled ? geometry::Fill::Outline
+               : evenodd_    ? geometry::Fill::EvenOdd
+                             : geometry::Fill::NonZero;
+  style.group = style.filled ? static_cast<int>(shared_->filled_elements++) : -1;
+
+  const std::string where = describe(xml_);
+  int index = 0;
+  for (const Subpath& sp : subpaths_) {
+    ++index;
+    const Polyline local = flatten_subpath(sp, local_tol);
+    Polyline mm = map_to_mm(local, to_mm);
+    const std::string origin =
+        subpaths_.size() > 1 ? where + ", subpath " + std::to_string(index) : where;
+    hand_over(sp, local, std::move(mm), origin, style);
+  }
+}
+
+// The polyline in mm; a point beyond tol.max_coordinate is an error.
+Polyline Node::map_to_mm(const Polyline& local, const Affine& to_mm) const {
+  const geometry::Tolerances& tol = shared_->options->tol;
+  Polyline mm;
+  mm.reserve(local.size());
+  for (Point p : local) {
+    const Point q = to_mm.apply(p);
+    if (!geometry::is_finite(q) || std::abs(q.x) > tol.max_coordinate ||
+        std::abs(q.y) > tol.max_coordinate)
+      throw error("coordinate " + fmt(p) + " is absurdly large: it maps beyond " +
+                  fmt(tol.max_coordinate) + " mm");
+    mm.push_back(q);
+  }
+  return mm;
+}
+
+// One flattened subpath to Shared::pieces: skipped when it draws nothing, closed when it ends
+// within tol.join of its start or is filled, an open chain or an error otherwise.
+void Node::hand_over(const Subpath& sp, const Polyline& local, Polyline mm,
+                     const std::string& origin, const Style& style) {
+  const geometry::Tolerances& tol = shared_->options->tol;
+  const bool draws = std::any_of(mm.begin(), mm.end(), [&](Point q) {
+    return geometry::distance(q, mm.front()) > tol.join;
+  });
+  if (!draws) {
+    ++shared_->empty_subpaths;
+    return;
+  }
+  const double gap = geometry::distance(mm.front(), mm.back());
+  const bool skip_open = shared_->options->open_chains == OpenChains::Skip;
+  if (!sp.closed && gap > tol.join && !style.filled && skip_open) {
+    shared_->pieces.push_back({std::move(mm), origin});  // chained, or skipped with a warning
+    return;
+  }
+  if (!sp.closed && gap > tol.join && !style.filled) {
+    throw InputError(shared_->file, origin,
+                     "open subpath: its ends " + fmt(mm.front()) + " and " + fmt(mm.back()) +
+                         " mm (user units " + fmt(ctm_.apply(local.front())) + " and " +
+                         fmt(ctm_.apply(local.back())) + ") are " + fmt(gap) +
+                         " mm apart, more than the join tolerance " + fmt(tol.join) +
+                         " mm; close it with Z");
+  }
+  // Closed: the last point repeats the first, so chaining takes it as a loop on its own.
+  if (gap <= tol.join) mm.back() = mm.front();
+  else mm.push_back(mm.front());
+  shared_->pieces.push_back({std::move(mm), origin, style.fill, style.group});
+}
+
+}  // namespace kerf::formats::svg
