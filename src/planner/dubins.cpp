@@ -395,11 +395,12 @@ Pose pose_at(const DubinsPath& path, double s) {
   return pose_at(path.segments[2], s);
 }
 
-std::vector<Pose> sample(const DubinsPath& path, double max_step, double chord_tolerance) {
+bool visit_samples(const DubinsPath& path, double max_step, double chord_tolerance,
+                   const std::function<bool(const Pose&)>& visit) {
   if (!(max_step > 0.0)) throw std::invalid_argument("dubins sample: max_step must be > 0");
   if (!(chord_tolerance > 0.0))
     throw std::invalid_argument("dubins sample: chord_tolerance must be > 0");
-  std::vector<Pose> out{path.start};
+  if (!visit(path.start)) return false;
   for (const DubinsSegment& seg : path.segments) {
     if (!(seg.length > 0.0)) continue;
     double step = max_step;
@@ -411,9 +412,18 @@ std::vector<Pose> sample(const DubinsPath& path, double max_step, double chord_t
     const double pieces = std::ceil(seg.length / step);
     const std::size_t n = pieces < 1.0 ? 1 : static_cast<std::size_t>(pieces);
     for (std::size_t k = 1; k < n; ++k)
-      out.push_back(pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(n))));
-    out.push_back(seg.end);
+      if (!visit(pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(n))))) return false;
+    if (!visit(seg.end)) return false;
   }
+  return true;
+}
+
+std::vector<Pose> sample(const DubinsPath& path, double max_step, double chord_tolerance) {
+  std::vector<Pose> out;
+  visit_samples(path, max_step, chord_tolerance, [&out](const Pose& p) {
+    out.push_back(p);
+    return true;
+  });
   return out;
 }
 

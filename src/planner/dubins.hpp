@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -82,5 +83,10 @@ Pose pose_at(const DubinsPath& path, double s);
 // at most chord_tolerance. A zero-length path gives the single start pose.
 std::vector<Pose> sample(const DubinsPath& path, double max_step,
                          double chord_tolerance = std::numeric_limits<double>::infinity());
+// The same poses, in the same order, handed to `visit` one at a time as they are made; stops
+// at the first for which `visit` returns false (and returns false). For tests that reject
+// most candidates near their start: the rest of the path is never sampled.
+bool visit_samples(const DubinsPath& path, double max_step, double chord_tolerance,
+                   const std::function<bool(const Pose&)>& visit);
 
 }  // namespace kerf::planner

@@ -91,19 +91,91 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
 // (docs/performance.md). kClearanceShrink keeps the disc inside the query's rounding.
 constexpr double kClearanceShrink = 1.0 - 1e-9;
 
-bool WasteMap::polyline_in_waste(const std::vector<Point>& pts) const {
-  size_t i = 1;
-  while (i < pts.size()) {
-    const Point from = pts[i - 1];
-    const double r = -depth(from) * kClearanceShrink;
-    size_t j = i;
-    while (r > 0 && j < pts.size() && geometry::distance(from, pts[j]) < r) ++j;
-    if (j > i) {
-      i = j;  // chords up to pts[j - 1] are in the disc; go on from pts[j - 1]
-      continue;
+namespace {
+
+// polyline_in_waste fed one point at a time: the same queries in the same order, so a path
+// sampled as it goes is never sampled past the chord that leaves the waste.
+class ChordRun {
+ public:
+  explicit ChordRun(const WasteMap& waste) : waste_(waste) {}
+  // False when the chord from the point before into p leaves the waste.
+  bool add(Point p) {
+    if (!started_) {
+      started_ = true;
+      from_ = p;
+      return true;
     }
-    if (!segment_in_waste(from, pts[i])) return false;
-    ++i;
+    for (;;) {
+      if (!radius_known_) {
+        radius_ = -waste_.depth(from_) * kClearanceShrink;
+        radius_known_ = true;
+      }
+      if (radius_ > 0 && geometry::distance(from_, p) < radius_) {
+        last_ = p;
+        absorbed_ = true;
+        return true;
+      }
+      if (!absorbed_) break;
+      start_at(last_);  // the chords up to last_ lie in the disc: go on from there
+    }
+    if (!waste_.segment_in_waste(from_, p)) return false;
+    start_at(p);
+    return true;
+  }
+
+ private:
+  void start_at(Point p) {
+    from_ = p;
+    radius_known_ = absorbed_ = false;
+  }
+  const WasteMap& waste_;
+  bool started_ = false, radius_known_ = false, absorbed_ = false;
+  Point from_{}, last_{};
+  double radius_ = 0.0;
+};
+
+// Indices 0..n-1 middle first, then the middles of each half, and so on.
+std::vector<size_t> middle_out(size_t n) {
+  std::vector<size_t> order;
+  order.reserve(n);
+  std::vector<std::pair<size_t, size_t>> spans{{0, n}};  // half-open
+  for (size_t k = 0; k < spans.size(); ++k) {
+    const auto [lo, hi] = spans[k];
+    if (lo >= hi) continue;
+    const size_t mid = lo + (hi - lo) / 2;
+    order.push_back(mid);
+    spans.push_back({lo, mid});
+    spans.push_back({mid + 1, hi});
+  }
+  return order;
+}
+
+}  // namespace
+
+bool WasteMap::polyline_in_waste(const std::vector<Point>& pts) const {
+  ChordRun run(*this);
+  for (Point p : pts)
+    if (!run.add(p)) return false;
+  return true;
+}
+
+// Whether every point is at most tol into material: the answer does not depend on the
+// order, so the middle goes first (a candidate that enters material mostly does so away
+// from its ends, where it leaves and joins the curve), and a point inside the clearance
+// disc of a point already found in waste is in waste without a query.
+bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const {
+  struct Disc {
+    Point c;
+    double r;
+  };
+  std::vector<Disc> discs;
+  for (size_t k : middle_out(probes.size())) {
+    const Point q = probes[k].p;
+    if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return geometry::distance(d.c, q) < d.r; }))
+      continue;
+    const double d = depth(q);
+    if (d > tol_) return false;
+    if (d < 0) discs.push_back({q, -d * kClearanceShrink});
   }
   return true;
 }
@@ -112,14 +184,9 @@ bool WasteMap::path_in_waste(const DubinsPath& path) const {
   // Most candidates that fail go deep into material: a few dozen point probes reject them
   // before the fine test, whose chords stay within tol/2 of the arcs.
   const double coarse_step = std::max(path.length / 32.0, 1.0);
-  for (const auto& p : sample(path, coarse_step)) {
-    if (depth(p.p) > tol_) return false;
-  }
-  const auto poses = sample(path, 50.0, 0.5 * tol_);
-  std::vector<Point> pts;
-  pts.reserve(poses.size());
-  for (const auto& p : poses) pts.push_back(p.p);
-  return polyline_in_waste(pts);
+  if (!points_in_waste(sample(path, coarse_step))) return false;
+  ChordRun run(*this);
+  return visit_samples(path, 50.0, 0.5 * tol_, [&run](const geometry::Pose& p) { return run.add(p.p); });
 }
 
 }  // namespace kerf::planner

@@ -30,6 +30,8 @@ class WasteMap {
   // True when the segment never goes deeper than tol into material.
   bool segment_in_waste(geometry::Point a, geometry::Point b) const;
   bool polyline_in_waste(const std::vector<geometry::Point>& pts) const;
+  // True when no pose's point is deeper than tol into material.
+  bool points_in_waste(const std::vector<geometry::Pose>& probes) const;
   bool path_in_waste(const DubinsPath& path) const;
   double tolerance() const { return tol_; }
 
