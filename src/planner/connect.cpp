@@ -16,8 +16,10 @@ constexpr double kPi = std::numbers::pi;
 // Shortest word that stays in waste, if any (at most `limit` long).
 std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const ConnectContext& ctx,
                                         double limit = INFINITY) {
-  for (const DubinsPath& p : dubins_words_by_length(a, b, ctx.rmin)) {
-    if (p.length >= limit) break;
+  // Each word's geometry is built only when it is tested.
+  for (const DubinsSolution& s : dubins_solutions_by_length(a, b, ctx.rmin)) {
+    if (s.length >= limit) break;
+    DubinsPath p = dubins_build(a, ctx.rmin, s);
     if (ctx.waste->path_in_waste(p)) return p;
   }
   return std::nullopt;
@@ -39,12 +41,6 @@ Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const Con
 }
 
 }  // namespace
-
-std::vector<DubinsPath> dubins_words_by_length(const Pose& from, const Pose& to, double rho) {
-  std::vector<DubinsPath> out = all_dubins_paths(from, to, rho);
-  std::sort(out.begin(), out.end(), [](const DubinsPath& x, const DubinsPath& y) { return x.length < y.length; });
-  return out;
-}
 
 Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, ConnectLevel level) {
   Connection c;

@@ -34,9 +34,6 @@ enum class ConnectLevel {
 Connection connect(const geometry::Pose& from, const geometry::Pose& to, const ConnectContext& ctx,
                    ConnectLevel level = ConnectLevel::Full);
 
-// Every Dubins word that joins the poses, shortest first.
-std::vector<DubinsPath> dubins_words_by_length(const geometry::Pose& from, const geometry::Pose& to, double rho);
-
 // Lower bound used to order candidates cheaply: the straight-line distance.
 inline double connect_lower_bound(const geometry::Pose& a, const geometry::Pose& b) {
   return geometry::distance(a.p, b.p);

@@ -373,6 +373,38 @@ std::vector<DubinsPath> all_dubins_paths(Pose from, Pose to, double rho) {
   return out;
 }
 
+DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho) {
+  const Local g = to_local(from, to, rho);
+  DubinsSolutions out;
+  for (const DubinsWord word : kAllDubinsWords) {
+    const Tpq w = solve(g, word);
+    if (!w.ok) continue;
+    DubinsSolution& s = out.words[out.count++];
+    s.word = word;
+    s.normalized = {w.t, w.p, w.q};
+    // As build() sums them: lengths first, then left to right; sweeps of arcs only.
+    const std::string_view letters = to_string(word);
+    double lengths[3], turn = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      lengths[i] = rho * s.normalized[i];
+      turn += letters[i] == 'S' ? 0.0 : std::abs(s.normalized[i]);
+    }
+    s.length = lengths[0] + lengths[1] + lengths[2];
+    s.turn = turn;
+  }
+  // Stable insertion sort (std::sort here trips GCC 12's -Warray-bounds): equal lengths
+  // keep word order, as std::sort of six paths does (an insertion sort below 16 elements).
+  for (std::size_t i = 1; i < out.count; ++i)
+    for (std::size_t j = i; j > 0 && out.words[j].length < out.words[j - 1].length; --j)
+      std::swap(out.words[j], out.words[j - 1]);
+  return out;
+}
+
+DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution) {
+  const Tpq w{solution.normalized[0], solution.normalized[1], solution.normalized[2], true};
+  return build(from, rho, solution.word, w, std::sin(from.theta), std::cos(from.theta));
+}
+
 DubinsPath shortest_dubins(Pose from, Pose to, double rho) {
   const BestWord best = shortest_word(to_local(from, to, rho));  // LSL always exists
   return build(from, rho, best.word, best.w, std::sin(from.theta), std::cos(from.theta));

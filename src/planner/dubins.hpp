@@ -74,6 +74,26 @@ std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord
 // dubins_path for each word, at about half the cost (one change of frame for all six).
 std::vector<DubinsPath> all_dubins_paths(Pose from, Pose to, double rho);
 
+// One word that joins two poses, solved but not built: enough to order and filter
+// candidates; dubins_build makes its path only for the words a caller goes on to test.
+struct DubinsSolution {
+  DubinsWord word = DubinsWord::LSL;
+  std::array<double, 3> normalized{};  // segment lengths in units of rho (arcs: angles)
+  double length = 0.0;                 // mm: the built path's length, the same double
+  double turn = 0.0;                   // rad: the sum of the built segments' |sweep|
+};
+struct DubinsSolutions {
+  std::array<DubinsSolution, 6> words{};
+  std::size_t count = 0;
+  const DubinsSolution* begin() const { return words.data(); }
+  const DubinsSolution* end() const { return words.data() + count; }
+};
+// Every word that connects the poses, shortest first, equal lengths in kAllDubinsWords
+// order: the words of all_dubins_paths sorted by length, without building them.
+DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho);
+// The path of one solution from `from`: the same path all_dubins_paths builds for that word.
+DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution);
+
 // Pose at arc length s along the path (s clamped to [0, length]); heading unwrapped from
 // path.start.theta.
 Pose pose_at(const DubinsPath& path, double s);

@@ -32,6 +32,8 @@ class SSolver {
     size_t origin;
     std::vector<DubinsPath> legs;
     double length;
+    // A Dubins word from the origin not built yet (legs empty): most are never tested.
+    std::optional<DubinsSolution> unbuilt = std::nullopt;
   };
   // A pose a branch may leave from: of an anchor, or of a chosen branch (parent >= 0).
   struct Origin {
@@ -119,8 +121,12 @@ void SSolver::choose(const Candidate& c) {
 std::optional<SSolver::Candidate> SSolver::first_feasible(std::vector<Candidate>& cands, size_t max_tries) const {
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
   size_t tries = 0;
-  for (const Candidate& c : cands) {
+  for (Candidate& c : cands) {
     if (++tries > max_tries) break;
+    if (c.unbuilt) {
+      c.legs = {dubins_build(origins_[c.origin].at, cfg_.rmin, *c.unbuilt)};
+      c.unbuilt.reset();
+    }
     bool ok = true;
     for (const DubinsPath& leg : c.legs) ok = ok && waste_.path_in_waste(leg);
     if (ok) return c;
@@ -132,11 +138,8 @@ std::optional<SSolver::Candidate> SSolver::first_feasible(std::vector<Candidate>
 void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const {
   for (size_t oi = 0; oi < origins_.size(); ++oi) {
     if (geometry::distance(origins_[oi].at.p, goal.p) > reach_) continue;
-    for (const DubinsPath& p : dubins_words_by_length(origins_[oi].at, goal, cfg_.rmin)) {
-      double turn = 0.0;
-      for (const DubinsSegment& seg : p.segments) turn += std::abs(seg.sweep);
-      if (turn <= max_turn) out.push_back({oi, {p}, p.length});
-    }
+    for (const DubinsSolution& w : dubins_solutions_by_length(origins_[oi].at, goal, cfg_.rmin))
+      if (w.turn <= max_turn) out.push_back({oi, {}, w.length, w});
   }
 }
 
