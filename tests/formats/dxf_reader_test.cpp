@@ -1,6 +1,6 @@
 // DXF reader: golden summaries of the samples (counts, lengths, areas, boxes against
 // analytic values), invariance to entity order and direction, units, layers, block
-// references, and one clear InputError for every kind of bad input.
+// references and warnings. Bad input: dxf_bad_input_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -16,6 +15,7 @@
 
 #include "formats/readers.hpp"
 #include "geometry/ring.hpp"
+#include "tests/formats/dxf_support.hpp"
 #include "tests/support/tolerances.hpp"
 
 namespace {
@@ -27,147 +27,16 @@ using kerf::formats::ReadOptions;
 using kerf::geometry::BBox;
 using kerf::geometry::Loop;
 using kerf::geometry::Point;
-namespace fs = std::filesystem;
 namespace t = kerf::test;
+using kerf::test::dxf::Dxf;
+using kerf::test::dxf::error_of;
+using kerf::test::dxf::file_name;
+using kerf::test::dxf::has_warning;
+using kerf::test::dxf::only;
+using kerf::test::dxf::sample;
+using kerf::test::dxf::TempDir;
 
 constexpr double kPi = std::numbers::pi;
-
-std::string sample(const std::string& name) { return std::string(KERF_SOURCE_DIR) + "/samples/" + name; }
-std::string bad(const std::string& name) {
-  return std::string(KERF_SOURCE_DIR) + "/tests/data/dxf/" + name;
-}
-
-// A fresh folder for files a test writes, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("kerf_dxf_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
-             std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
- private:
-  fs::path path_;
-};
-
-// Writes minimal but valid ASCII DXF: optional header, blocks, entities.
-class Dxf {
- public:
-  explicit Dxf(std::optional<int> insunits = 4) : insunits_(insunits) {}
-
-  Dxf& g(int code, const std::string& v) {
-    *out_ += std::to_string(code) + "\n" + v + "\n";
-    return *this;
-  }
-  Dxf& g(int code, double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return g(code, s.str());
-  }
-  Dxf& g(int code, int v) { return g(code, std::to_string(v)); }
-  Dxf& entity(const std::string& type, const std::string& layer = "CUT") {
-    g(0, type);
-    std::ostringstream h;
-    h << std::uppercase << std::hex << next_handle_++;
-    last_handle_ = h.str();
-    g(5, last_handle_);
-    return g(8, layer);
-  }
-  Dxf& xy(int code, Point p) { return g(code, p.x).g(code + 10, p.y); }
-  Dxf& line(Point a, Point b, const std::string& layer = "CUT") {
-    return entity("LINE", layer).xy(10, a).xy(11, b);
-  }
-  Dxf& circle(Point c, double r, const std::string& layer = "CUT") {
-    return entity("CIRCLE", layer).xy(10, c).g(40, r);
-  }
-  Dxf& arc(Point c, double r, double a0, double a1, const std::string& layer = "CUT") {
-    return entity("ARC", layer).xy(10, c).g(40, r).g(50, a0).g(51, a1);
-  }
-  // Vertices (x, y, bulge).
-  Dxf& lwpolyline(const std::vector<std::tuple<double, double, double>>& v, bool closed,
-                  const std::string& layer = "CUT") {
-    entity("LWPOLYLINE", layer).g(90, static_cast<int>(v.size())).g(70, closed ? 1 : 0);
-    for (const auto& [x, y, b] : v) {
-      xy(10, {x, y});
-      if (b != 0) g(42, b);
-    }
-    return *this;
-  }
-  Dxf& polyline(const std::vector<std::tuple<double, double, double>>& v, bool closed,
-                const std::string& layer = "CUT") {
-    entity("POLYLINE", layer).g(66, 1).g(70, closed ? 1 : 0).xy(10, {0, 0});
-    for (const auto& [x, y, b] : v) {
-      entity("VERTEX", layer).xy(10, {x, y});
-      if (b != 0) g(42, b);
-    }
-    return entity("SEQEND", layer);
-  }
-  Dxf& square(double x0, double y0, double s, const std::string& layer = "CUT") {
-    return lwpolyline({{x0, y0, 0}, {x0 + s, y0, 0}, {x0 + s, y0 + s, 0}, {x0, y0 + s, 0}}, true,
-                      layer);
-  }
-  Dxf& begin_block(const std::string& name, Point base = {0, 0}) {
-    out_ = &blocks_;
-    g(0, "BLOCK").g(8, "0").g(2, name).g(70, 0).xy(10, base).g(3, name);
-    return *this;
-  }
-  Dxf& end_block() {
-    g(0, "ENDBLK").g(8, "0");
-    out_ = &entities_;
-    return *this;
-  }
-  Dxf& insert(const std::string& name, Point at, double sx = 1, double sy = 1, double rot = 0,
-              const std::string& layer = "CUT") {
-    return entity("INSERT", layer).g(2, name).xy(10, at).g(41, sx).g(42, sy).g(50, rot);
-  }
-  const std::string& last_handle() const { return last_handle_; }
-  // A LAYER table entry: flags 1 = frozen; a negative colour = off.
-  Dxf& layer(const std::string& name, int flags, int colour) {
-    layers_ += "0\nLAYER\n2\n" + name + "\n70\n" + std::to_string(flags) + "\n62\n" + std::to_string(colour) +
-               "\n6\nCONTINUOUS\n";
-    ++layer_count_;
-    return *this;
-  }
-
-  std::string text() const {
-    std::string s;
-    if (insunits_) s += "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n" + std::to_string(*insunits_) + "\n0\nENDSEC\n";
-    if (!layers_.empty())
-      s += "0\nSECTION\n2\nTABLES\n0\nTABLE\n2\nLAYER\n70\n" + std::to_string(layer_count_) + "\n" + layers_ +
-           "0\nENDTAB\n0\nENDSEC\n";
-    if (!blocks_.empty()) s += "0\nSECTION\n2\nBLOCKS\n" + blocks_ + "0\nENDSEC\n";
-    return s + "0\nSECTION\n2\nENTITIES\n" + entities_ + "0\nENDSEC\n0\nEOF\n";
-  }
-
- private:
-  std::optional<int> insunits_;
-  std::string blocks_, entities_, layers_;
-  int layer_count_ = 0;
-  std::string* out_ = &entities_;
-  int next_handle_ = 0x100;
-  std::string last_handle_;
-};
-
-// "<stem><n>.dxf" (built with += : GCC 12 warns falsely (-Wrestrict) on "a" + to_string()).
-std::string file_name(const char* stem, long n) {
-  std::string s = stem;
-  s += std::to_string(n);
-  s += ".dxf";
-  return s;
-}
 
 double length(const Loop& l) { return kerf::geometry::perimeter(l.points); }
 double area(const Loop& l) { return std::abs(kerf::geometry::signed_area(l.points)); }
@@ -197,32 +66,6 @@ const Loop& loop_near(const Drawing& d, double x, double y) {
     if (dd < best_d) best_d = dd, best = &l;
   }
   return *best;
-}
-
-bool has_warning(const Drawing& d, const std::string& part) {
-  return std::any_of(d.warnings.begin(), d.warnings.end(),
-                     [&](const std::string& w) { return w.find(part) != std::string::npos; });
-}
-
-// The message of the one InputError that reading `path` must throw.
-std::string error_of(const std::string& path, const ReadOptions& options = {}) {
-  try {
-    read_dxf(path, options);
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), path);
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << path << ": not an InputError: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << path << ": read without error";
-  return {};
-}
-
-ReadOptions only(std::vector<std::string> layers) {
-  ReadOptions o;
-  o.layers = std::move(layers);
-  return o;
 }
 
 // ---------------------------------------------------------------------------------
@@ -692,146 +535,6 @@ TEST(DxfWarnings, UnsupportedEntitiesOneLinePerType) {
   for (const char* type : {"MTEXT", "POINT", "SOLID", "3DFACE", "HATCH", "WIPEOUT"})
     EXPECT_TRUE(has_warning(d, std::string("skipped 1 ") + type + " entity")) << type;
   EXPECT_EQ(d.warnings.size(), 7u) << ::testing::PrintToString(d.warnings);
-}
-
-// ---------------------------------------------------------------------------------
-// Bad input: exactly one InputError naming the file, where, and why.
-
-TEST(DxfBadInput, ShippedFiles) {
-  const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
-      {"open_chain.dxf", {"open chain", "(0, 300) mm", "(0, 0) mm", "LINE handle"}},
-      {"truncated.dxf", {"truncated", "without 0/EOF", "ENTITIES"}},
-      {"garbage.dxf", {"line 1", "binary data"}},
-      {"not_a_dxf.dxf", {"line 1", "group code"}},
-      {"empty_drawing.dxf", {"empty", "no entities"}},
-      {"nan_coordinate.dxf", {"LINE handle 2B", "line 35", "'nan'", "not a finite number"}},
-      {"bad_spline_knots.dxf", {"SPLINE handle", "bad spline data", "knots decrease"}},
-      {"spline_knot_count.dxf", {"SPLINE handle 3C", "9 knots", "has 8"}},
-      {"zero_radius_circle.dxf", {"CIRCLE handle", "radius 0 is not positive"}},
-      {"recursive_block.dxf", {"INSERT handle", "inserts itself", "A -> B -> A"}},
-      {"binary.dxf", {"binary DXF is not supported"}},
-      {"no_such_file.dxf", {"no such file"}},
-  };
-  for (const auto& [name, parts] : cases) {
-    const std::string path = bad(name);
-    const std::string msg = error_of(path);
-    EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
-    for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << name << ": " << msg;
-  }
-}
-
-TEST(DxfBadInput, SelfIntersectingAsDrawn) {
-  // The region rule unites the loop's lobes; --loops as-drawn refuses it as before.
-  ReadOptions as_drawn;
-  as_drawn.loops = kerf::geometry::LoopMode::AsDrawn;
-  const std::string msg = error_of(bad("self_intersecting.dxf"), as_drawn);
-  for (const char* p : {"intersects itself", "LWPOLYLINE handle", "(200, 200)"})
-    EXPECT_NE(msg.find(p), std::string::npos) << msg;
-  const Drawing d = read_dxf(bad("self_intersecting.dxf"), {});
-  EXPECT_FALSE(d.outline.loops.empty());
-  EXPECT_TRUE(has_warning(d, "merged")) << ::testing::PrintToString(d.warnings);
-}
-
-TEST(DxfBadInput, GeneratedFiles) {
-  TempDir dir;
-  const std::string head = "0\nSECTION\n2\nENTITIES\n";
-  const std::string tail = "0\nENDSEC\n0\nEOF\n";
-  const std::string ok = Dxf().square(0, 0, 100).text();
-  std::vector<std::pair<std::string, std::vector<std::string>>> cases{
-      {Dxf().arc({0, 0}, -5, 0, 90).text(), {"ARC handle 100", "radius -5 is not positive"}},
-      {Dxf().line({0, 0}, {1e12, 0}).line({1e12, 0}, {0, 1}).line({0, 1}, {0, 0}).text(),
-       {"LINE handle 100", "absurdly large"}},
-      {Dxf().circle({0, 0}, 1e300).text(), {"CIRCLE handle 100", "radius", "absurdly large"}},
-      {Dxf().insert("NOPE", {0, 0}).text(), {"INSERT handle 100", "block 'NOPE' is not defined"}},
-      {Dxf().begin_block("B").square(0, 0, 10, "0").end_block().insert("B", {0, 0}, 0, 1).text(),
-       {"INSERT handle", "scale factor is zero"}},
-      {Dxf().begin_block("S").insert("S", {1, 0}, 1, 1, 0, "0").end_block().insert("S", {0, 0}).text(),
-       {"inserts itself", "S -> S"}},
-      {Dxf().entity("ELLIPSE").xy(10, {0, 0}).xy(11, {100, 0}).g(40, 0.0).text(),
-       {"ELLIPSE handle 100", "axis ratio 0"}},
-      {head + "0\nLWPOLYLINE\n5\nAB\n90\n3\n10\n0\n20\n0\n10\n1\n20\n0\n" + tail,
-       {"LWPOLYLINE handle AB", "declares 3 vertices", "has 2"}},
-      {head + "0\nLWPOLYLINE\n5\nAC\n90\n2\n42\n1\n10\n0\n20\n0\n10\n1\n20\n0\n" + tail,
-       {"LWPOLYLINE handle AC", "bulge (group 42) before the first vertex"}},
-      {head + "0\nLWPOLYLINE\n5\nAD\n10\n0\n20\n0\n" + tail,
-       {"LWPOLYLINE handle AD", "before their count (group 90)"}},
-      {head + "0\nSPLINE\n5\nAE\n71\n3\n72\n0\n73\n4\n10\n0\n20\n0\n10\n1\n20\n1\n10\n2\n20\n0\n10\n3\n20\n1\n" + tail,
-       {"SPLINE handle AE", "bad spline data", "knot count"}},
-      {head + "0\nSPLINE\n5\nAF\n71\n3\n72\n0\n73\n0\n74\n1\n11\n0\n21\n0\n" + tail,
-       {"SPLINE handle AF", "needs two distinct points"}},
-      {head + "0\nLINE\n5\nB0\n10\nabc\n20\n0\n11\n1\n21\n0\n" + tail,
-       {"LINE handle B0", "'abc'", "not a decimal number"}},
-      {head + "0\nLINE\n5\nB1\n10\n1e999\n20\n0\n11\n1\n21\n0\n" + tail, {"LINE handle B1", "1e999"}},
-      {head + "0\nLINE\n5\nB2\nxyz\n0\n" + tail, {"line 9", "expected a group code", "'xyz'"}},
-      {head + "0\nLINE\n5\nB3\n9\n$X\n" + tail, {"line 9", "group code 9"}},
-      {head + "0\nLINE\n5\nB4\n10\n0\n20\n0\n11\n1\n21\n0\n0\nEOF\n", {"truncated", "missing ENDSEC"}},
-      {ok + "0\nLINE\n", {"data after 0/EOF"}},
-      {"0\nLINE\n" + ok, {"line 1", "not a DXF file"}},
-      {"0\nSECTION\n2\nENTITIES\n0\nSECTION\n2\nBLOCKS\n0\nENDSEC\n0\nEOF\n", {"line 5", "missing ENDSEC"}},
-      {"0\nSECTION\n2\nHEADER\n0\nENDSEC\n0\nSECTION\n2\nTABLES\n0\nENDSEC\n0\nEOF\n", {"no ENTITIES section"}},
-      {ok.substr(0, ok.size() / 2), {"truncated"}},
-      {head + "0\nTEXT\n5\nB5\n10\n0\n20\n0\n1\nhi\n" + tail, {"nothing to cut", "1 TEXT"}},
-      {"", {"the file is empty"}},
-      {"0\nSECTION\n2\nENTITIES\n0\nLINE\n5\nB6\n10\n" + std::string(2000, '1') + "\n" + tail,
-       {"line 10", "longer than"}},
-      // The degree limit (formats/dxf/splines.cpp) and the quoted value's length (values.cpp).
-      {head + "0\nSPLINE\n5\nAG\n71\n26\n72\n0\n73\n2\n10\n0\n20\n0\n10\n1\n20\n1\n" + tail,
-       {"SPLINE handle AG", "bad spline data: degree 26"}},
-      {head + "0\nLINE\n5\nB7\n10\n" + std::string(50, 'x') + "\n20\n0\n" + tail,
-       {"LINE handle B7", "'" + std::string(40, 'x') + "...'", "not a decimal number"}},
-  };
-  for (size_t i = 0; i < cases.size(); ++i) {
-    const std::string path = dir.write(file_name("bad", i), cases[i].first);
-    const std::string msg = error_of(path);
-    EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
-    for (const std::string& p : cases[i].second)
-      EXPECT_NE(msg.find(p), std::string::npos) << "case " << i << ": " << msg;
-  }
-}
-
-TEST(DxfBadInput, AbsurdFlatteningAndBadOptions) {
-  TempDir dir;
-  const std::string path = dir.write("big.dxf", Dxf().circle({0, 0}, 1e6).text());
-  ReadOptions fine;
-  fine.tol.chord = 1e-12;  // billions of chords: refused before flattening
-  std::string msg = error_of(path, fine);
-  EXPECT_NE(msg.find("CIRCLE handle 100"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("flattens to more than"), std::string::npos) << msg;
-
-  ReadOptions zero;
-  zero.tol.chord = 0;
-  msg = error_of(path, zero);
-  EXPECT_NE(msg.find("tolerances must be positive"), std::string::npos) << msg;
-}
-
-// Cut and corrupted samples never crash or throw anything but InputError.
-TEST(DxfBadInput, TruncatedAndCorruptedSamplesFailCleanly) {
-  TempDir dir;
-  std::mt19937 rng(12345);
-  for (const char* name : {"sheet_inches.dxf", "plate_holes.dxf", "cardioid.dxf"}) {
-    std::ifstream in(sample(name), std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (int k = 0; k < 60; ++k) {
-      std::string variant;
-      if (k % 2 == 0) {
-        variant = text.substr(0, std::uniform_int_distribution<size_t>(0, text.size() - 1)(rng));
-      } else {
-        variant = text;
-        for (int m = 0; m < 3; ++m) {
-          const size_t at = std::uniform_int_distribution<size_t>(0, text.size() - 1)(rng);
-          variant[at] = "0123456789-.eE\n x9"[std::uniform_int_distribution<int>(0, 17)(rng)];
-        }
-      }
-      const std::string path = dir.write("f.dxf", variant);
-      try {
-        read_dxf(path, only({"CUT"}));
-      } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u);
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << name << " variant " << k << ": " << e.what();
-      }
-    }
-  }
 }
 
 }  // namespace
