@@ -12,20 +12,9 @@
 
 #include "tests/formats/dxf_support.hpp"
 
+// In the support's namespace: its writer, paths and error_of, and the reader's names.
+namespace kerf::test::dxf {
 namespace {
-
-using kerf::formats::Drawing;
-using kerf::formats::InputError;
-using kerf::formats::read_dxf;
-using kerf::formats::ReadOptions;
-using kerf::test::dxf::bad;
-using kerf::test::dxf::Dxf;
-using kerf::test::dxf::error_of;
-using kerf::test::dxf::file_name;
-using kerf::test::dxf::has_warning;
-using kerf::test::dxf::only;
-using kerf::test::dxf::sample;
-using kerf::test::dxf::TempDir;
 
 TEST(DxfBadInput, ShippedFiles) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
@@ -170,3 +159,4 @@ TEST(DxfBadInput, TruncatedAndCorruptedSamplesFailCleanly) {
 }
 
 }  // namespace
+}  // namespace kerf::test::dxf

@@ -18,23 +18,13 @@
 #include "tests/formats/dxf_support.hpp"
 #include "tests/support/tolerances.hpp"
 
+// In the support's namespace: its writer, paths and error_of, and the reader's names.
+namespace kerf::test::dxf {
 namespace {
 
-using kerf::formats::Drawing;
-using kerf::formats::InputError;
-using kerf::formats::read_dxf;
-using kerf::formats::ReadOptions;
 using kerf::geometry::BBox;
 using kerf::geometry::Loop;
-using kerf::geometry::Point;
 namespace t = kerf::test;
-using kerf::test::dxf::Dxf;
-using kerf::test::dxf::error_of;
-using kerf::test::dxf::file_name;
-using kerf::test::dxf::has_warning;
-using kerf::test::dxf::only;
-using kerf::test::dxf::sample;
-using kerf::test::dxf::TempDir;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -538,3 +528,4 @@ TEST(DxfWarnings, UnsupportedEntitiesOneLinePerType) {
 }
 
 }  // namespace
+}  // namespace kerf::test::dxf
