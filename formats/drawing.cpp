@@ -55,7 +55,8 @@ geometry::Outline finish_loops(const std::string& file, std::vector<geometry::So
     // otherwise give a "complete" plan of nothing.
     if (r.loops.empty()) throw InputError(file, "", "the drawing's loops enclose no area: nothing to cut");
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
-    return geometry::build_outline(std::move(r.loops), options.tol);
+    return geometry::build_outline(std::move(r.loops), options.tol,
+                                   r.loops_meet ? geometry::CrossingCheck::Run : geometry::CrossingCheck::KnownNone);
   } catch (const geometry::GeometryError& e) {
     throw InputError(file, "", e.what());
   }

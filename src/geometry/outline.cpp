@@ -38,7 +38,7 @@ BBox Outline::bbox() const {
   return b;
 }
 
-Outline build_outline(std::vector<SourceLoop> sources, const Tolerances& tol) {
+Outline build_outline(std::vector<SourceLoop> sources, const Tolerances& tol, CrossingCheck crossings) {
   const double merge_eps = geometry::merge_eps(tol);
 
   Outline out;
@@ -62,7 +62,8 @@ Outline build_outline(std::vector<SourceLoop> sources, const Tolerances& tol) {
   }
 
   std::vector<const Polyline*> rings;
-  for (const Loop& l : out.loops) rings.push_back(&l.points);
+  if (crossings == CrossingCheck::Run)
+    for (const Loop& l : out.loops) rings.push_back(&l.points);
   if (auto c = cgal::find_crossing(rings)) {
     const Loop& a = out.loops[c->loop_a];
     if (c->loop_a == c->loop_b)

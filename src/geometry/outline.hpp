@@ -48,9 +48,15 @@ class GeometryError : public std::runtime_error {
   Point at_;
 };
 
+// Whether build_outline must look for loops that cross. KnownNone: the caller has already
+// found that no two edges meet except consecutive ones at their shared vertex (what
+// resolve_loops reports as Resolution::loops_meet == false), so the check could find nothing.
+enum class CrossingCheck { Run, KnownNone };
+
 // Cleans (duplicate points, zero-length edges), validates (finite and sane coordinates,
 // no degenerate, self-intersecting or mutually crossing loops), orients and nests loops.
 // Throws GeometryError. An empty input gives an empty Outline; callers decide if that is bad.
-Outline build_outline(std::vector<SourceLoop> loops, const Tolerances& tol);
+Outline build_outline(std::vector<SourceLoop> loops, const Tolerances& tol,
+                      CrossingCheck crossings = CrossingCheck::Run);
 
 }  // namespace kerf::geometry

@@ -212,6 +212,8 @@ Resolution resolve_loops(std::vector<SourceLoop> loops, LoopMode mode, const Tol
                                   [](const SourceLoop& l) { return l.fill != Fill::Outline; });
   const bool touching = !contacts.pairs.empty() ||
                         std::find(contacts.self.begin(), contacts.self.end(), true) != contacts.self.end();
+  // Without contacts the filled region's loops are some of these, whole: they meet no more.
+  res.loops_meet = !contacts.none();
   if (mode == LoopMode::AsDrawn || (!filled && !touching)) {
     res.loops = std::move(loops);
     return res;

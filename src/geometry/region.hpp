@@ -28,6 +28,9 @@ enum class LoopMode { Region, AsDrawn };
 struct Resolution {
   std::vector<SourceLoop> loops;
   std::vector<std::string> warnings;  // one line each, for Drawing::warnings
+  // False when no two edges of `loops` meet (except consecutive ones at their shared vertex):
+  // build_outline may then skip its crossing check (CrossingCheck::KnownNone).
+  bool loops_meet = true;
 };
 
 // Drawings whose loops neither cross nor touch and have no filled element come back

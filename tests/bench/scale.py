@@ -108,29 +108,33 @@ def planner_scale(scale_exe, sizes, kinds):
 PEER_DXF = """
 import sys, time, ezdxf
 t0 = time.perf_counter()
+c0 = time.process_time()
 doc = ezdxf.readfile(sys.argv[1])
 n = len(doc.modelspace().query("LINE"))
-print(time.perf_counter() - t0, n)
+print(time.perf_counter() - t0, n, time.process_time() - c0)
 """
 
 PEER_SVG = """
 import re, sys, time
 import xml.etree.ElementTree as ET
 t0 = time.perf_counter()
+c0 = time.process_time()
 root = ET.parse(sys.argv[1]).getroot()
 number = re.compile(r"[-+]?(?:\\d+\\.?\\d*|\\.\\d+)(?:[eE][-+]?\\d+)?")
 n = 0
 for el in root.iter("{http://www.w3.org/2000/svg}path"):
     n += len([float(v) for v in number.findall(el.get("d", ""))]) // 2
-print(time.perf_counter() - t0, n)
+print(time.perf_counter() - t0, n, time.process_time() - c0)
 """
 
 
 def python_peer(script, path):
+    """(wall s, CPU s) of the peer's read, timed inside it; (None, None) if it failed."""
     code, out = run(["/usr/bin/python3", "-c", script, path])
     if code != 0:
-        return None
-    return float(out.split()[0])
+        return None, None
+    words = out.split()
+    return float(words[0]), float(words[2])
 
 
 def readers(scale_exe, kerf_exe, tmp):
@@ -156,24 +160,32 @@ def readers(scale_exe, kerf_exe, tmp):
                    "kerf_s": r["seconds"], "kerf_cpu_s": r["cpu_seconds"], "kerf_mb_s": mb / r["seconds"],
                    "kerf_peak_mb": r["peak_mb"]}
             if fmt == "dxf":
-                peer, t = "ezdxf.readfile", python_peer(PEER_DXF, path)
+                peer, (t, t_cpu) = "ezdxf.readfile", python_peer(PEER_DXF, path)
             elif fmt == "svg":
-                peer, t = "python xml.etree + path numbers", python_peer(PEER_SVG, path)
+                peer, (t, t_cpu) = "python xml.etree + path numbers", python_peer(PEER_SVG, path)
             else:
                 # Both as whole processes: assimp's own command line against `kerf info`.
                 peer = "assimp info (process)"
                 t, _, _ = run_rusage(["assimp", "info", path])
+                t_cpu = run_rusage.cpu if t else None
                 kw, _, _ = run_rusage([kerf_exe, "info", path])
                 row["kerf_info_s"] = kw
+                row["kerf_info_cpu_s"] = run_rusage.cpu if kw else None
                 row["kerf_info_mb_s"] = mb / kw if kw else None
             row["peer"] = peer
             row["peer_s"] = t
+            row["peer_cpu_s"] = t_cpu
             row["peer_mb_s"] = mb / t if t else None
+            # On a shared machine CPU time is the fairer ratio: both sides lose the same cores.
+            row["kerf_cpu_mb_s"] = mb / r["cpu_seconds"] if r["cpu_seconds"] > 0 else None
+            row["peer_cpu_mb_s"] = mb / t_cpu if t_cpu else None
             rows.append(row)
             extra = f"  kerf info {row['kerf_info_mb_s']:.1f} MB/s" if "kerf_info_mb_s" in row else ""
             peer_text = f"{row['peer_mb_s']:.1f} MB/s" if row["peer_mb_s"] else "failed"
+            cpu_text = (f"   by CPU time: kerf {row['kerf_cpu_mb_s']:.1f}, peer {row['peer_cpu_mb_s']:.1f} MB/s"
+                        if row["kerf_cpu_mb_s"] and row["peer_cpu_mb_s"] else "")
             print(f"  {fmt} {kind:6} {r['vertices']:>8} v {mb:7.1f} MB  kerf {row['kerf_mb_s']:6.1f} MB/s"
-                  f"{extra}   {peer}: {peer_text}", flush=True)
+                  f"{extra}   {peer}: {peer_text}{cpu_text}", flush=True)
             os.remove(path)
     return rows
 

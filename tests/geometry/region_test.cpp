@@ -36,6 +36,21 @@ TEST(Region, UntouchedLoopsComeBackUnchanged) {
   EXPECT_EQ(r.loops[0].points, loops[0].points);
   EXPECT_EQ(r.loops[1].points, loops[1].points);
   EXPECT_TRUE(r.warnings.empty());
+  EXPECT_FALSE(r.loops_meet);  // so build_outline may skip its crossing check
+}
+
+TEST(Region, SaysWhenLoopsMeetSoTheCrossingCheckRuns) {
+  // Crossing squares kept as drawn: they meet, and build_outline still finds the crossing.
+  Resolution crossing = resolve_loops({{rect(0, 0, 10, 10), "a"}, {rect(5, 5, 15, 15), "b"}}, LoopMode::AsDrawn, {});
+  EXPECT_TRUE(crossing.loops_meet);
+  EXPECT_THROW(build_outline(std::move(crossing.loops), {}), GeometryError);
+  // A filled square with a filled square inside (the same element, nonzero): the region is
+  // the outer square alone, which meets nothing.
+  std::vector<SourceLoop> filled{{rect(0, 0, 10, 10), "outer", Fill::NonZero, 0}, {rect(2, 2, 4, 4), "inner", Fill::NonZero, 0}};
+  const Resolution r = resolve_loops(filled, LoopMode::Region, {});
+  EXPECT_FALSE(r.loops_meet);
+  ASSERT_EQ(r.loops.size(), 1u);
+  EXPECT_EQ(r.loops[0].origin, "outer");
 }
 
 TEST(Region, OverlappingRectanglesUnite) {
