@@ -19,6 +19,9 @@ kerf_test(kerf_sections_test SOURCES sections_test.cpp DEPS kerf_planner)
 # Coverage: measured on the drawn curve, as the checker measures it.
 kerf_test(kerf_coverage_test SOURCES coverage_test.cpp DEPS kerf_planner)
 
+# WasteMap's shortcuts answer as the plain tests they replace.
+kerf_test(kerf_waste_map_test SOURCES waste_map_test.cpp DEPS kerf_planner)
+
 # Each section solver on small hand-made curves.
 kerf_test(kerf_solvers_test SOURCES solvers_test.cpp DEPS kerf_planner)
 

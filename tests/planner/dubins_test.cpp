@@ -235,6 +235,51 @@ TEST(Dubins, AllPathsAreThoseOfEachWord) {
   }
 }
 
+// The candidates' order and filters are decided on unbuilt solutions: they must carry the
+// very doubles the built paths would, in the order a sort of the built paths gives.
+TEST(Dubins, SolutionsAreTheBuiltPathsSortedByLength) {
+  for (const Query& q : random_queries(5000, 11)) {
+    std::vector<DubinsPath> all = all_dubins_paths(q.from, q.to, q.rho);
+    std::stable_sort(all.begin(), all.end(), [](const DubinsPath& a, const DubinsPath& b) { return a.length < b.length; });
+    const DubinsSolutions sols = dubins_solutions_by_length(q.from, q.to, q.rho);
+    ASSERT_EQ(sols.count, all.size());
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const DubinsSolution& s = sols.words[k];
+      ASSERT_EQ(s.word, all[k].word);
+      ASSERT_EQ(s.length, all[k].length);
+      double turn = 0.0;
+      for (const DubinsSegment& seg : all[k].segments) turn += std::abs(seg.sweep);
+      ASSERT_EQ(s.turn, turn);
+      const DubinsPath built = dubins_build(q.from, q.rho, s);
+      ASSERT_EQ(built.length, all[k].length);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_EQ(built.segments[i].end.p, all[k].segments[i].end.p);
+        ASSERT_EQ(built.segments[i].end.theta, all[k].segments[i].end.theta);
+      }
+    }
+  }
+}
+
+// visit_samples hands out sample()'s poses in order and stops where the visitor says.
+TEST(Dubins, VisitSamplesIsSampleOneAtATime) {
+  for (const Query& q : random_queries(200, 12)) {
+    const DubinsPath p = shortest_dubins(q.from, q.to, q.rho);
+    const std::vector<Pose> all = sample(p, 0.3 * q.rho, 0.01 * q.rho);
+    std::vector<Pose> seen;
+    const std::size_t stop = all.size() / 2;
+    const bool finished = visit_samples(p, 0.3 * q.rho, 0.01 * q.rho, [&](const Pose& x) {
+      seen.push_back(x);
+      return seen.size() <= stop;
+    });
+    ASSERT_FALSE(finished);
+    ASSERT_EQ(seen.size(), stop + 1);
+    for (std::size_t k = 0; k < seen.size(); ++k) {
+      ASSERT_EQ(seen[k].p, all[k].p);
+      ASSERT_EQ(seen[k].theta, all[k].theta);
+    }
+  }
+}
+
 TEST(Dubins, RigidMotionAndScaleInvariance) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

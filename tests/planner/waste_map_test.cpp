@@ -1,0 +1,69 @@
+// WasteMap's fast paths give the answers of the plain tests they shortcut: the probes of a
+// path (points_in_waste: middle first, skipped inside known waste discs) against one depth
+// query per point, and path_in_waste against sampling the whole path and testing every chord.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "geometry/outline.hpp"
+#include "planner/waste_map.hpp"
+
+using namespace kerf;
+using geometry::Point;
+using geometry::Pose;
+
+namespace {
+
+// A 600 x 600 plate with a 60 mm slot 300 mm deep and a 100 mm square hole.
+geometry::Outline slotted_plate_with_hole() {
+  const geometry::Polyline plate{{0, 0}, {270, 0}, {270, 300}, {330, 300}, {330, 0}, {600, 0}, {600, 600}, {0, 600}};
+  const geometry::Polyline hole{{400, 400}, {500, 400}, {500, 500}, {400, 500}};
+  return geometry::build_outline({{plate, "plate"}, {hole, "hole"}}, {});
+}
+
+// Random Dubins paths around and across the plate, with Rmin between 20 and 150 mm.
+std::vector<planner::DubinsPath> random_paths(size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> xy(-200.0, 800.0), heading(-std::numbers::pi, std::numbers::pi),
+      rho(20.0, 150.0);
+  std::vector<planner::DubinsPath> out;
+  for (size_t i = 0; i < n; ++i)
+    out.push_back(planner::shortest_dubins({{xy(rng), xy(rng)}, heading(rng)}, {{xy(rng), xy(rng)}, heading(rng)}, rho(rng)));
+  return out;
+}
+
+}  // namespace
+
+TEST(WasteMap, ProbesAnswerAsOneQueryPerPoint) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  size_t in = 0, out = 0;
+  for (const planner::DubinsPath& p : random_paths(400, 5)) {
+    const std::vector<Pose> probes = planner::sample(p, 10.0);
+    bool plain = true;
+    for (const Pose& q : probes) plain = plain && waste.depth(q.p) <= waste.tolerance();
+    ASSERT_EQ(waste.points_in_waste(probes), plain);
+    (plain ? in : out) += 1;
+  }
+  EXPECT_GT(in, 20u);  // both answers occur
+  EXPECT_GT(out, 20u);
+}
+
+TEST(WasteMap, PathTestAnswersAsTestingEveryChord) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  size_t in = 0;
+  for (const planner::DubinsPath& p : random_paths(400, 6)) {
+    // Short paths so that many stay in waste; the plain test: every chord of the fine
+    // sampling with the segment test, after the same coarse probes.
+    const planner::DubinsPath q = planner::shortest_dubins(p.start, {p.start.p + 0.3 * (p.end.p - p.start.p), p.end.theta}, p.rho);
+    bool plain = true;
+    for (const Pose& x : planner::sample(q, std::max(q.length / 32.0, 1.0))) plain = plain && waste.depth(x.p) <= waste.tolerance();
+    const std::vector<Pose> fine = planner::sample(q, 50.0, 0.5 * waste.tolerance());
+    for (size_t k = 1; k < fine.size() && plain; ++k) plain = waste.segment_in_waste(fine[k - 1].p, fine[k].p);
+    ASSERT_EQ(waste.path_in_waste(q), plain);
+    in += plain ? 1 : 0;
+  }
+  EXPECT_GT(in, 20u);
+  EXPECT_LT(in, 380u);
+}
