@@ -72,17 +72,19 @@ def inputs(root):
 
 
 def run_one(kerf, command, path, timeout):
+    """(kind, why, what ended the run: an exit status, a signal name or "hang")."""
     args = [kerf] + command + [str(path)]
     try:
         r = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                            timeout=timeout)
     except subprocess.TimeoutExpired:
-        return "hang", f"still running after {timeout} s"
+        return "hang", f"still running after {timeout} s", "hang"
     if r.returncode < 0:
-        return "crash", f"killed by {signal.Signals(-r.returncode).name}"
+        name = signal.Signals(-r.returncode).name
+        return "crash", f"killed by {name}", name
     if r.returncode not in ALLOWED_STATUSES:
-        return "status", f"exit status {r.returncode}: {r.stderr.decode(errors='replace')[-300:]}"
-    return "ok", ""
+        return "status", f"exit status {r.returncode}: {r.stderr.decode(errors='replace')[-300:]}", r.returncode
+    return "ok", "", r.returncode
 
 
 def main():
@@ -101,6 +103,7 @@ def main():
     rng = random.Random(a.seed)
     command = a.command.split()
     counts = {}
+    endings = {}  # (format, exit status or signal) -> mutants
     failures = []
     with tempfile.TemporaryDirectory(prefix="kerf-mutants-") as tmp:
         for src in inputs(root):
@@ -113,8 +116,10 @@ def main():
                 mutation = MUTATIONS[k % len(MUTATIONS)]
                 mutant = pathlib.Path(tmp) / f"{src.stem}.{mutation.__name__}.{k}{src.suffix}"
                 mutant.write_bytes(mutation(data, rng))
-                kind, why = run_one(a.kerf, command, mutant, a.timeout)
+                kind, why, ending = run_one(a.kerf, command, mutant, a.timeout)
                 counts[kind] = counts.get(kind, 0) + 1
+                key = (src.suffix.lower().lstrip("."), str(ending))
+                endings[key] = endings.get(key, 0) + 1
                 if kind != "ok":
                     os.makedirs(a.findings, exist_ok=True)
                     kept = pathlib.Path(a.findings) / mutant.name
@@ -123,6 +128,9 @@ def main():
                 mutant.unlink()
     total = sum(counts.values())
     print(f"mutate: {total} mutants, " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
+    for fmt in sorted({f for f, _ in endings}):
+        seen = ", ".join(f"{e}: {n}" for (f, e), n in sorted(endings.items()) if f == fmt)
+        print(f"  {fmt}: {sum(n for (f, _), n in endings.items() if f == fmt)} mutants, ended by {seen}")
     for f in failures:
         print("  " + f)
     return 1 if failures else 0
