@@ -80,7 +80,7 @@ void Node::emit() {
                              : geometry::Fill::NonZero;
   style.group = style.filled ? static_cast<int>(shared_->filled_elements++) : -1;
 
-  const std::string where = describe(xml_);
+  const std::string& where = shared_->described(xml_);
   int index = 0;
   for (const Subpath& sp : subpaths_) {
     ++index;

@@ -55,6 +55,15 @@ struct Shared {
   size_t elements = 0;
   size_t filled_elements = 0;  // numbers the filled elements' loop groups
   size_t empty_subpaths = 0;
+  // describe() per drawn element, kept: a `use` fan-out draws one element many times, and
+  // finding its start line scans back along the line (a one-line file: the whole file).
+  std::unordered_map<const xmlNode*, std::string> descriptions;
+
+  const std::string& described(xmlNode* node) {
+    auto [it, added] = descriptions.try_emplace(node);
+    if (added) it->second = describe(node);
+    return it->second;
+  }
 
   void skip(const std::string& kind, xmlNode* node) {
     Tally& t = skipped[kind];
