@@ -160,6 +160,15 @@ bool is_ply(const std::string& head) {
   return head.rfind("ply\n", 0) == 0 || head.rfind("ply\r\n", 0) == 0;
 }
 
+// assimp's PLY importer takes any first line that starts "ply" in either case ("ply~",
+// "PLYx"), then reads on: a .ply file whose magic is only that gets the header check too
+// (tests/bad/mesh/ply_magic_suffix.ply, found by fuzz_mesh: assimp loops on it).
+bool starts_like_ply(const std::string& head) {
+  return head.size() >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
+         std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
+         std::tolower(static_cast<unsigned char>(head[2])) == 'y';
+}
+
 // Binary STL: an 80-byte header, a 32-bit little-endian triangle count, 50 bytes a triangle.
 // assimp takes a file of exactly that size as binary, else one starting "solid" as ASCII.
 constexpr uint64_t kStlHeaderBytes = 84;
@@ -215,7 +224,7 @@ void check_3mf(const std::string& name, const std::string& head) {
 
 void check(const std::string& name, const std::string& head, uint64_t size, const std::string& hint) {
   if (size == 0) throw InputError(name, "", "the file is empty");
-  if (is_ply(head)) HeaderCheck(name, head, size).run();
+  if (is_ply(head) || (hint == "ply" && starts_like_ply(head))) HeaderCheck(name, head, size).run();
   else if (hint == "stl") check_stl(name, head, size);
   else if (hint == "off") check_off(name, head, size);
   else if (hint == "3mf") check_3mf(name, head);
