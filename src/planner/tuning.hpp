@@ -126,4 +126,12 @@ inline constexpr double kRemedyStepsPerRmin = 50.0;
 inline constexpr int kRemedyFanSteps = 8;
 inline constexpr double kRemedyFanStep = 3.14159265358979323846 / 18.0;
 
+// Depth probes (depth_grid.hpp): the cell sizes of the lazily filled grids, coarsest first.
+// A probe is decided by the first level whose cell centre's depth, plus or minus the
+// distance to it, leaves out the threshold; else it gets an exact nearest-edge query.
+// Speed only: every answer is the exact one, whatever the sizes.
+// Pinned by: WasteMap.GridBoundsAgreeWithExactDepth (bounds hold), and the byte-identical
+// plans of docs/performance.md (bench drawings, samples).
+inline constexpr double kDepthCellsMm[] = {16.0, 4.0, 1.0};
+
 }  // namespace kerf::planner::tuning

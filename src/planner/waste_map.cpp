@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/cgal/segment_tree.hpp"
+#include "planner/depth_grid.hpp"
 
 namespace kerf::planner {
 
@@ -20,6 +21,7 @@ WasteMap::WasteMap(const geometry::Outline& target, double tol) : tol_(tol) {
     }
   }
   tree_ = std::make_unique<geometry::cgal::SegmentTree>(std::move(segs));
+  grid_ = std::make_unique<DepthGrid>();
 }
 
 WasteMap::~WasteMap() = default;
@@ -90,6 +92,9 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
 // The same answer as testing every chord; far fewer queries on paths through open waste
 // (docs/performance.md). kClearanceShrink keeps the disc inside the query's rounding.
 constexpr double kClearanceShrink = 1.0 - 1e-9;
+// A grid bound decides a probe only this far (mm) from the threshold: far beyond the
+// rounding of the depths and distances it adds.
+constexpr double kBoundMargin = 1e-6;
 
 namespace {
 
@@ -173,6 +178,14 @@ bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const 
     const Point q = probes[k].p;
     if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return geometry::distance(d.c, q) < d.r; }))
       continue;
+    // Depth is 1-Lipschitz: a cell of the grid often decides the probe without a query.
+    const DepthGrid::Bound b =
+        grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
+    if (b.lo > tol_ + kBoundMargin) return false;
+    if (b.hi < tol_ - kBoundMargin) {
+      if (b.hi < 0) discs.push_back({q, -b.hi * kClearanceShrink});
+      continue;
+    }
     const double d = depth(q);
     if (d > tol_) return false;
     if (d < 0) discs.push_back({q, -d * kClearanceShrink});

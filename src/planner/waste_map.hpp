@@ -15,6 +15,9 @@ class SegmentTree;
 
 namespace kerf::planner {
 
+class DepthGrid;
+
+// Not thread-safe: probes fill a cache (one plan, one thread).
 class WasteMap {
  public:
   // `tol`: how far a path may graze into material (mm) before it counts as entering it.
@@ -40,6 +43,7 @@ class WasteMap {
     size_t prev, next;  // neighbouring edges in the same loop
   };
   std::unique_ptr<geometry::cgal::SegmentTree> tree_;
+  std::unique_ptr<DepthGrid> grid_;  // a cache of exact depths: filled by const probes
   std::vector<Edge> edges_;
   double tol_;
 };

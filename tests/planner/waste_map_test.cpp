@@ -1,6 +1,7 @@
 // WasteMap's fast paths give the answers of the plain tests they shortcut: the probes of a
 // path (points_in_waste: middle first, skipped inside known waste discs) against one depth
-// query per point, and path_in_waste against sampling the whole path and testing every chord.
+// query per point, and path_in_waste against sampling the whole path and testing every chord;
+// the depth grid's bounds hold the exact depth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "geometry/outline.hpp"
+#include "planner/depth_grid.hpp"
 #include "planner/waste_map.hpp"
 
 using namespace kerf;
@@ -66,4 +68,33 @@ TEST(WasteMap, PathTestAnswersAsTestingEveryChord) {
   }
   EXPECT_GT(in, 20u);
   EXPECT_LT(in, 380u);
+}
+
+TEST(WasteMap, GridBoundsHoldTheExactDepth) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  planner::DepthGrid grid, finest;
+  size_t queries = 0, decided = 0;
+  auto exact = [&](Point c) {
+    ++queries;
+    return waste.depth(c);
+  };
+  auto uncounted = [&](Point c) { return waste.depth(c); };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> xy(-100.0, 700.0);
+  const double tol = waste.tolerance();
+  for (int i = 0; i < 20000; ++i) {
+    const Point q{xy(rng), xy(rng)};
+    const double d = waste.depth(q);
+    // Down to the finest level, and stopping where the threshold is left out.
+    const planner::DepthGrid::Bound fine = finest.bound(q, -INFINITY, INFINITY, uncounted);
+    ASSERT_LE(fine.lo, d + 1e-9);
+    ASSERT_GE(fine.hi, d - 1e-9);
+    const planner::DepthGrid::Bound b = grid.bound(q, tol, tol, exact);
+    ASSERT_LE(b.lo, d + 1e-9);
+    ASSERT_GE(b.hi, d - 1e-9);
+    if (b.hi < tol || b.lo > tol) ++decided;
+  }
+  // Most probes of an 800 mm square are decided by cells, with far fewer exact depths.
+  EXPECT_GT(decided, 15000u);
+  EXPECT_LT(queries, 10000u);
 }

@@ -1,0 +1,53 @@
+// Bounds on a depth field (the waste map's signed distance to the target) from a lazily
+// filled hierarchy of square cells, each holding the exact depth at its centre. A distance
+// is 1-Lipschitz, so at q the depth lies within |q - c| of the centre c's: a probe far from
+// the boundary, against the cell it falls in, is decided without a nearest-edge query.
+// Not here: the depth itself (waste_map.hpp) or what a probe means.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "geometry/types.hpp"
+#include "planner/tuning.hpp"
+
+namespace kerf::planner {
+
+class DepthGrid {
+ public:
+  struct Bound {
+    double lo = -INFINITY, hi = INFINITY;  // lo <= depth(q) <= hi
+  };
+
+  // Bounds on the depth at q, from the coarsest level at which they leave out
+  // [below, above] (then the caller needs no exact depth), or from the finest level.
+  // `exact(p)` computes the depth at p; it is called once per cell, when the cell is first
+  // used.
+  template <class Exact>
+  Bound bound(geometry::Point q, double below, double above, Exact&& exact) {
+    Bound b;
+    for (size_t level = 0; level < kLevels; ++level) {
+      const double h = tuning::kDepthCellsMm[level];
+      const double fx = std::floor(q.x / h), fy = std::floor(q.y / h);
+      if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) return Bound{};
+      const geometry::Point c{(fx + 0.5) * h, (fy + 0.5) * h};
+      const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(fx) + kMaxIndex) << 32) |
+                           static_cast<uint64_t>(static_cast<int64_t>(fy) + kMaxIndex);
+      auto [it, fresh] = cells_[level].try_emplace(key, 0.0);
+      if (fresh) it->second = exact(c);
+      const double r = geometry::distance(q, c);
+      b = {it->second - r, it->second + r};
+      if (b.hi < below || b.lo > above) return b;
+    }
+    return b;
+  }
+
+ private:
+  static constexpr size_t kLevels = std::size(tuning::kDepthCellsMm);
+  static constexpr double kMaxIndex = 2147483648.0;  // 2^31: the index fits 32 bits
+  std::array<std::unordered_map<uint64_t, double>, kLevels> cells_;
+};
+
+}  // namespace kerf::planner
