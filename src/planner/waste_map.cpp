@@ -55,6 +55,18 @@ double WasteMap::depth(Point q) const {
   return inside ? hit.distance : -hit.distance;
 }
 
+// A grid bound decides a probe only this far (mm) from the threshold: far beyond the
+// rounding of the depths and distances it adds.
+constexpr double kBoundMargin = 1e-6;
+
+bool WasteMap::beyond_tol(Point q) const {
+  const DepthGrid::Bound b =
+      grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
+  if (b.lo > tol_ + kBoundMargin) return true;
+  if (b.hi < tol_ - kBoundMargin) return false;
+  return depth(q) > tol_;
+}
+
 bool WasteMap::segment_in_waste(Point a, Point b) const {
   if (tree_->empty()) return true;
   // Split [a, b] where it meets the boundary; each piece lies on one side, so its midpoint
@@ -81,9 +93,9 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
   for (size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i + 1] - cuts[i] <= 0) continue;
     const Point m = a + (0.5 * (cuts[i] + cuts[i + 1])) * d;
-    if (depth(m) > tol_) return false;
+    if (beyond_tol(m)) return false;
   }
-  return depth(a) <= tol_ && depth(b) <= tol_;
+  return !beyond_tol(a) && !beyond_tol(b);
 }
 
 // A point in waste at clearance c has no boundary within c: every chord with both ends
@@ -92,9 +104,6 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
 // The same answer as testing every chord; far fewer queries on paths through open waste
 // (docs/performance.md). kClearanceShrink keeps the disc inside the query's rounding.
 constexpr double kClearanceShrink = 1.0 - 1e-9;
-// A grid bound decides a probe only this far (mm) from the threshold: far beyond the
-// rounding of the depths and distances it adds.
-constexpr double kBoundMargin = 1e-6;
 
 namespace {
 

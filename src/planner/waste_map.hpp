@@ -29,7 +29,7 @@ class WasteMap {
   double depth(geometry::Point q) const;
   // Unsigned distance to the nearest boundary (mm).
   double clearance(geometry::Point q) const;
-  bool in_waste(geometry::Point q) const { return depth(q) <= tol_; }
+  bool in_waste(geometry::Point q) const { return !beyond_tol(q); }
   // True when the segment never goes deeper than tol into material.
   bool segment_in_waste(geometry::Point a, geometry::Point b) const;
   bool polyline_in_waste(const std::vector<geometry::Point>& pts) const;
@@ -39,6 +39,8 @@ class WasteMap {
   double tolerance() const { return tol_; }
 
  private:
+  // depth(q) > tol, from the grid when it decides, else from the exact depth.
+  bool beyond_tol(geometry::Point q) const;
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop
   };
