@@ -127,4 +127,12 @@ double Curve::curvature_at(double s, double w) const {
   return (heading_at(s + w) - heading_at(s - w)) / (2.0 * w);
 }
 
+double Curve::edge_length_at(double s) const { return len_[edge_at(wrap(s))]; }
+
+double Curve::chord_heading(double a, double b) const {
+  const geometry::Point d = point_at(b) - point_at(a);
+  const double mid = heading_at(0.5 * (a + b));
+  return mid + geometry::wrap_angle(std::atan2(d.y, d.x) - mid);
+}
+
 }  // namespace kerf::planner

@@ -28,6 +28,11 @@ class Curve {
   double heading_at(double s) const;
   // Mean curvature over [s - w, s + w]: the turning a blade sees between samples.
   double curvature_at(double s, double w) const;
+  // Length of the drawn edge under s.
+  double edge_length_at(double s) const;
+  // Direction of the chord from point_at(a) to point_at(b) (a < b), unwrapped next to the
+  // heading at their middle: on a circle, the heading there.
+  double chord_heading(double a, double b) const;
   // Arc-length positions of the corners.
   const std::vector<double>& corner_positions() const { return corner_s_; }
   // Wraps s into [0, length).

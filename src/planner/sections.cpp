@@ -29,9 +29,33 @@ double auto_step(const PlannerConfig& cfg, double perimeter) {
 
 namespace {
 
+// The corner-free stretch round s (not a corner): the nearest corners before and after it,
+// unwrapped; infinite when the loop has none.
+struct CornerGap {
+  double lo = -INFINITY, hi = INFINITY;
+};
+
+CornerGap corner_gap(const std::vector<double>& corners, double L, double s) {
+  if (corners.empty()) return {};
+  const auto after = std::upper_bound(corners.begin(), corners.end(), s);
+  const auto from = std::lower_bound(corners.begin(), corners.end(), s);
+  return {from != corners.begin() ? *std::prev(from) : corners.back() - L,
+          after != corners.end() ? *after : corners.front() + L};
+}
+
+// A sample's heading at the edge under `at`: the curve's own (`own`) where that edge is at
+// least `span` long; a shorter edge's direction is tilted by the drawing's rounding over its
+// length (a 3 um edge written to 0.1 um, by up to 2 degrees), so there the chord's over
+// [a, b] (at most span long, no corner inside), tilted by the rounding over the chord.
+double measured_heading(const Curve& c, double at, double a, double b, double span, double own) {
+  if (c.edge_length_at(at) >= span || !(b > a)) return own;
+  return c.chord_heading(a, b);
+}
+
 // Uniform samples `step` apart plus every corner exactly, so corners are reached, not cut
-// across; positions, headings and curvature from the curve model.
-std::vector<Sample> place_samples(const Curve& curve, double step, size_t m) {
+// across; positions, headings and curvature from the curve model, headings taken over at
+// least `span` of drawing.
+std::vector<Sample> place_samples(const Curve& curve, double step, size_t m, double span) {
   const double L = curve.length();
   std::vector<Sample> samples;
   std::vector<double> at(m);
@@ -53,12 +77,12 @@ std::vector<Sample> place_samples(const Curve& curve, double step, size_t m) {
     smp.s = s;
     smp.p = curve.point_at(s);
     smp.corner = is_corner;
-    smp.theta_in = curve.heading_at(s - (is_corner ? tiny : 0.0));
-    smp.theta_out = curve.heading_at(s + (is_corner ? tiny : 0.0));
     // Window of half a step each side: the turning a path through these samples must make;
     // a corner's own turn stays out of its neighbours' windows (it is the corner's alone).
-    if (is_corner) {
+    if (is_corner) {  // the headings of the edges meeting there
       smp.kappa = curve.curvature_at(s, 0.5 * step);
+      smp.theta_in = curve.heading_at(s - tiny);
+      smp.theta_out = curve.heading_at(s + tiny);
     } else {
       double wl = 0.5 * step, wr = 0.5 * step;
       auto it = std::upper_bound(corners.begin(), corners.end(), s);
@@ -66,7 +90,14 @@ std::vector<Sample> place_samples(const Curve& curve, double step, size_t m) {
       else if (!corners.empty()) wr = std::min(wr, 0.999 * (corners.front() + L - s));
       if (it != corners.begin()) wl = std::min(wl, 0.999 * (s - *std::prev(it)));
       else if (!corners.empty()) wl = std::min(wl, 0.999 * (s + L - corners.back()));
-      smp.kappa = (curve.heading_at(s + wr) - curve.heading_at(s - wl)) / std::max(wl + wr, 1e-12);
+      // Centred on x (on a circle, the chord's heading is the middle's), short of corners.
+      const CornerGap gap = corner_gap(corners, L, s);
+      auto heading = [&](double x) {
+        const double half = std::min({0.5 * span, x - gap.lo, gap.hi - x});
+        return measured_heading(curve, x, x - half, x + half, span, curve.heading_at(x));
+      };
+      smp.kappa = (heading(s + wr) - heading(s - wl)) / std::max(wl + wr, 1e-12);
+      smp.theta_in = smp.theta_out = heading(s);
     }
     samples.push_back(smp);
   }
@@ -172,7 +203,7 @@ LoopSections make_sections(const Curve& curve, const WasteMap& waste, const Plan
   const double h = auto_step(cfg, L);
   const size_t m = std::max<size_t>(tuning::kMinSamples, static_cast<size_t>(std::ceil(L / h)));
   out.step = L / static_cast<double>(m);
-  out.samples = place_samples(curve, out.step, m);
+  out.samples = place_samples(curve, out.step, m, tuning::kHeadingSpanCoverageTols * cfg.coverage_tol);
   std::vector<Sample>& samples = out.samples;
   tighten_to_stretches(samples, L);
   find_closure(samples, waste, cfg, is_hole);

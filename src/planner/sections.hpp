@@ -15,6 +15,7 @@ namespace kerf::planner {
 struct Sample {
   double s = 0.0;
   geometry::Point p;
+  // Headings: the curve's, or on edges shorter than the heading span a chord's (sections.cpp).
   double theta_in = 0.0;   // heading arriving (equals theta_out except at corners)
   double theta_out = 0.0;  // heading leaving
   double kappa = 0.0;      // signed mean curvature around the sample (1/mm)

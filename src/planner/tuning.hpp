@@ -19,6 +19,18 @@ inline constexpr double kMinStepMm = 0.2;
 inline constexpr double kMaxStepMm = 10.0;
 inline constexpr size_t kMinSamples = 8;
 
+// Headings and curvature of samples off corners (sections.cpp) are taken over at least
+// this many coverage_tol of drawing (0.25 mm by default): on an edge shorter than that, from
+// the chord over that span, centred, not from the edge's own direction. Detail finer than
+// the coverage tolerance is nothing the blade follows; a drawing written to 0.1 um tilts a
+// 3 um edge by up to 0.03 rad (10^6 vertices on the 1 m bench blob: curvature noise near
+// 1/Rmin over a sample step) but a 0.25 mm chord by about 2e-4 rad (about 1 % of 1/Rmin).
+// Every sample's plan is the same as with the edges' own headings (their edges are longer,
+// or their short ones sit at corners, which keep the edges' headings).
+// Pinned by: Sections.DenseRoundedDrawingClassifiesAsTheSparseOne,
+// Sections.SameSectionsWhateverTheFlatteningDensity, the Samples golden summaries.
+inline constexpr double kHeadingSpanCoverageTols = 1.0;
+
 // Hysteresis band on Rmin: a curvature between 1/Rmin and 1/(1.02 Rmin) keeps its
 // neighbour's class, so a circle drawn at Rmin does not flicker between S and I, and a
 // pass only counts where the curve is clearly tighter than the blade.

@@ -112,3 +112,53 @@ TEST(Sections, KerfOffsetMovesThePathIntoWaste) {
   const double hole = std::abs(geometry::signed_area(plan.target.loops[1].points));
   EXPECT_NEAR(hole, kPi * 299.0 * 299.0, 0.001 * kPi * 299.0 * 299.0);
 }
+
+namespace {
+
+// The bench's smooth blob (three lobes, a gentle bay; 1 m across), n vertices, each
+// coordinate rounded to `grid` mm as a file written to fixed decimals rounds it.
+geometry::Outline rounded_blob(size_t n, double grid) {
+  geometry::Polyline ring;
+  for (size_t i = 0; i < n; ++i) {
+    const double t = 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n);
+    const double r = 500.0 * (1.0 + 0.12 * std::cos(3 * t) + 0.05 * std::sin(5 * t));
+    ring.push_back({std::round(r * std::cos(t) / grid) * grid, std::round(r * std::sin(t) / grid) * grid});
+  }
+  return geometry::build_outline({{ring, "blob"}}, {});
+}
+
+// Section types and where each run starts (mm along the loop), as make_sections finds them.
+struct Runs {
+  std::string types;
+  std::vector<double> starts;
+};
+
+Runs runs_of(const geometry::Outline& o, const planner::PlannerConfig& cfg) {
+  const planner::WasteMap waste(o, cfg.waste_tol);
+  const planner::Curve curve(o.loops[0].points, cfg.waste_tol, 0.5 * cfg.coverage_tol, cfg.corner_angle);
+  const planner::LoopSections secs = planner::make_sections(curve, waste, cfg, false);
+  Runs r;
+  for (const auto& run : secs.runs) {
+    r.types += planner::to_char(run.type);
+    r.starts.push_back(secs.samples[run.first].s);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(Sections, DenseRoundedDrawingClassifiesAsTheSparseOne) {
+  // 10^4 vertices, and 10^5 rounded to 1 um: edges of 33 um whose directions the rounding
+  // tilts by up to 3 % (as 10^6 vertices of 3 um written to 0.1 um).
+  for (double rmin : {127.0, 40.0}) {
+    SCOPED_TRACE(rmin);
+    planner::PlannerConfig cfg;
+    cfg.rmin = rmin;
+    const Runs sparse = runs_of(rounded_blob(10000, 1e-9), cfg);
+    const Runs dense = runs_of(rounded_blob(100000, 1e-3), cfg);
+    EXPECT_EQ(dense.types, sparse.types);
+    ASSERT_EQ(dense.starts.size(), sparse.starts.size());
+    for (size_t i = 0; i < dense.starts.size(); ++i)
+      EXPECT_NEAR(dense.starts[i], sparse.starts[i], 2.0 * rmin / 50.0) << i;  // a sample or two
+  }
+}
