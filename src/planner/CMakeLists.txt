@@ -17,6 +17,7 @@ kerf_library(kerf_planner
     chains.cpp
     order.cpp
     loop_planner.cpp
+    turn_round.cpp
     pass.cpp
     pilot_cover.cpp
     unreachable.cpp

@@ -48,7 +48,7 @@ BranchAnchor Tail::anchor(const LoopCutter& cut) const {
   return a;
 }
 
-bool cut_i_section(LoopCutter& cut, const Tail& tail) {
+bool cut_i_section(LoopCutter& cut, const Tail& tail, DeadEndExit exit) {
   if (tail.samples.empty()) return true;
   PathBuilder& path = cut.path();
   const geometry::Pose start = cut.pose_of(tail.samples.front(), tail.dir);
@@ -58,7 +58,9 @@ bool cut_i_section(LoopCutter& cut, const Tail& tail) {
     const size_t k0 = tail.samples.front();
     if (!cut.link(start, move_kind(cut.sample(k0).type), cut.section_of(k0))) return false;
   }
-  const std::optional<std::pair<size_t, size_t>> last = farthest_branch(cut, tail);
+  const bool stay = exit == DeadEndExit::Stay;
+  const std::optional<std::pair<size_t, size_t>> last =
+      stay ? std::nullopt : farthest_branch(cut, tail);
   // Where each of the tail's samples sits on the kerf stack: what is pushed after it is
   // retraced before the blade is back there.
   std::vector<size_t> at_stack(tail.samples.size(), 0);
@@ -74,6 +76,7 @@ bool cut_i_section(LoopCutter& cut, const Tail& tail) {
     cut.step_to(tail.samples[i], tail.dir);
     branches_at(i);
   }
+  if (stay) return true;
   if (last) {
     cut.retrace_from(at_stack[last->first]);
     cut_branch(cut, tail.branches.at(last->first)[last->second]);

@@ -23,10 +23,17 @@ struct Tail {
   BranchAnchor anchor(const LoopCutter& cut) const;
 };
 
+// How the blade leaves a dead end once its branches are cut.
+enum class DeadEndExit {
+  BackOut,  // back out to where it was entered
+  Stay,     // stay at the far end: the next link backs up as far as suits it
+};
+
 // Links to the tail's first pose (if the blade is not there), follows it with its branches
-// and backs out to that pose. The branch that ends farthest along the kerf from the tail's
-// start is cut last, after the tail's far end, so that a cut ending here drops the longest
-// retrace. False (and nothing cut) when the link in cannot be made.
-bool cut_i_section(LoopCutter& cut, const Tail& tail);
+// and (BackOut) backs out to that pose. The branch that ends farthest along the kerf from the
+// tail's start is cut last, after the tail's far end, so that a cut ending here drops the
+// longest retrace. With Stay, the branches are cut in place and the blade stays at the far
+// end, the tail on the kerf stack. False (and nothing cut) when the link in cannot be made.
+bool cut_i_section(LoopCutter& cut, const Tail& tail, DeadEndExit exit = DeadEndExit::BackOut);
 
 }  // namespace kerf::planner

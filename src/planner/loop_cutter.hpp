@@ -53,6 +53,7 @@ class LoopCutter {
   geometry::Pose pose_of(size_t k, int dir) const { return leaving_pose(sample(k), dir); }
   const PlannerConfig& config() const { return cfg_; }
   const WasteMap& waste() const { return waste_; }
+  const ConnectContext& context() const { return ctx_; }
   PathBuilder& path() { return path_; }
   // The blade is at `p`: position within 1e-6 mm, heading within 1e-6 rad (mod 2 pi).
   bool at(const geometry::Pose& p) const;

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <optional>
 
+#include "geometry/invariant.hpp"
 #include "planner/c_section.hpp"
 #include "planner/chains.hpp"
 #include "planner/i_section.hpp"
 #include "planner/order.hpp"
 #include "planner/s_section.hpp"
 #include "planner/tuning.hpp"
+#include "planner/turn_round.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -106,6 +108,30 @@ std::optional<int> cut_chain(LoopCutter& cut, const Chain& c, int dir) {
   return last;
 }
 
+// Chain c dead end first (turn_round.hpp), the blade at the lead's start: the lead, backing
+// up inside it, the turn-round to where it began, then the middle in the other direction
+// and the other dead end. Returns the section of the last dead end cut.
+std::optional<int> cut_dead_end_first(LoopCutter& cut, const Chain& c, int dir, const DeadEndFirst& d) {
+  cut_i_section(cut, d.lead, DeadEndExit::Stay);
+  const std::vector<size_t>& st = cut.path().kerf_stack();
+  cut.retrace_from(st.size() - d.lead.samples.size() + d.turn.back_to);
+  const size_t kq = c.seq[d.q];
+  const bool linked = cut.link_backing_up(cut.pose_of(kq, -dir), MoveKind::Link, -1,
+                                          LinkEnds{cut.section_of(d.lead.samples.back()), cut.section_of(kq)}, {});
+  // The same link as the estimate's: connect() is deterministic.
+  KERF_ASSERT(linked, "the turn-round of a dead end cut first links as estimated");
+  if (!linked) return std::nullopt;
+  std::vector<size_t> middle;
+  for (size_t p = d.q;; p = dir > 0 ? p - 1 : p + 1) {
+    middle.push_back(c.seq[p]);
+    if (p == (dir > 0 ? c.ja : c.jb)) break;
+  }
+  if (follow(cut, middle, -dir) < middle.size()) return cut.section_of(d.lead.samples.back());
+  const Tail& last = dir > 0 ? c.tail_a : c.tail_b;
+  if (!cut_i_section(cut, last)) return cut.section_of(d.lead.samples.back());
+  return cut.section_of(last.samples.front());
+}
+
 LoopOutcome cut_with_s_sections(LoopCutter& cut, const Reach& reach) {
   LoopChains lc = make_chains(cut.sections(), tuning::kPassSearchRmin * cut.config().rmin);
   plan_branches(cut, lc);
@@ -126,6 +152,15 @@ LoopOutcome cut_with_s_sections(LoopCutter& cut, const Reach& reach) {
     const Chain& c = lc.chains[v.chain];
     const size_t k0 = v.dir > 0 ? c.seq[c.ja] : c.seq[c.jb];
     const Pose s = cut.pose_of(k0, v.dir);
+    // Where the cut starts, the start is free: a dead end may come first if that turns
+    // round for less.
+    if (!started)
+      if (const std::optional<DeadEndFirst> d = choose_dead_end_first(cut, c, v.dir);
+          d && reach(cut.pose_of(d->lead.samples.front(), d->lead.dir))) {
+        started = true;
+        if (const std::optional<int> last = cut_dead_end_first(cut, c, v.dir, *d)) last_section = *last;
+        continue;
+      }
     if (!started) {
       if (!reach(s)) return LoopOutcome::NoEntry;
       started = true;

@@ -77,7 +77,9 @@ inline constexpr double kStopCostMm = 10.0;
 inline constexpr double kPassWindowHalfWidths = 1.5;
 // S branches: tangent points of passes are tried this many Rmin either side of a target,
 // and tails extend this many Rmin towards the middle of their chain, so a cusp can be
-// reached from far out. Pinned by: PaperCardioid.*.
+// reached from far out; a dead end cut first begins at most this far before its junction
+// (turn_round.cpp: the cardioid's turns round 0.3 rad of t out, about 150 mm).
+// Pinned by: PaperCardioid.*, Cardioid.SamePlanHoweverItIsDrawn.
 inline constexpr double kPassSearchRmin = 2.0;
 // Poses along a branch at which sub-branches may leave (mm); the same spacing plans and
 // cuts, so positions agree. Pinned by: PaperCardioid.*.
@@ -91,7 +93,9 @@ inline constexpr double kPathSampleStep = 5.0;
 inline constexpr double kTouchHalfSteps = 3.0;
 
 // Links may first back up along fresh kerf by at most this many Rmin: beyond that a
-// reversal is longer than any loop in waste. Pinned by: Samples golden summaries.
+// reversal is longer than any loop in waste. The same for the turn-round estimates
+// (turn_round.cpp), which also try lead starts that far apart. Pinned by: Samples golden
+// summaries, Cardioid.SamePlanHoweverItIsDrawn.
 inline constexpr double kMaxBackUpRmin = 4.0;
 // ... trying a back-up point every Rmin / this (mm). Pinned by: Samples golden summaries.
 inline constexpr double kBackUpStridesPerRmin = 16.0;

@@ -21,6 +21,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kA = 300.0;
 const geometry::Point kTip{kA, 0.0};  // t = 0 of x = a(2cos t - cos 2t), y = a(2sin t - sin 2t)
+// Every drawing's travel: 6.533 to 6.574 m measured, with a margin for how it is drawn.
+constexpr double kTravelMm = 6600.0;
 
 struct Drawing {
   int vertices;
@@ -77,6 +79,16 @@ TEST(Cardioid, SamePlanHoweverItIsDrawn) {
     EXPECT_EQ(plan.path.back().kind, planner::MoveKind::S);
     EXPECT_GT(plan.path.back().direction, 0);
     EXPECT_LE(geometry::distance(plan.path.back().points.back().pose.p, kTip), 10.0);
+    // One turn-round, made in the open waste outside one side of the notch: the dead end on
+    // that side is cut first, from up to 2 Rmin before its junction, and the blade turns
+    // round from inside it back to where it began (turn_round.hpp). Crossing the notch from
+    // one dead end to the other instead travels 6.617 to 6.643 m.
+    std::vector<const planner::PathRun*> links;
+    for (const planner::PathRun& r : plan.path)
+      if (r.kind == planner::MoveKind::Link && r.length() > 0) links.push_back(&r);
+    ASSERT_EQ(links.size(), 1u);
+    EXPECT_GT(links[0]->points.front().pose.p.y * links[0]->points.back().pose.p.y, 0.0);
+    EXPECT_LE(plan.total_length(), kTravelMm);
     formats::TrajectoryMeta meta;
     meta.source = "cardioid";
     meta.kerf_version = "test";
