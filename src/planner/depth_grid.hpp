@@ -2,10 +2,13 @@
 // filled hierarchy of square cells, each holding the exact depth at its centre. A distance
 // is 1-Lipschitz, so at q the depth lies within |q - c| of the centre c's: a probe far from
 // the boundary, against the cell it falls in, is decided without a nearest-edge query.
+// And a memo of the last exact depths by point, for the points probed again and again (the
+// ends of every link candidate from one pose, a remedy's start): the same value, no query.
 // Not here: the depth itself (waste_map.hpp) or what a probe means.
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -48,6 +51,28 @@ class DepthGrid {
   static constexpr size_t kLevels = std::size(tuning::kDepthCellsMm);
   static constexpr double kMaxIndex = 2147483648.0;  // 2^31: the index fits 32 bits
   std::array<std::unordered_map<uint64_t, double>, kLevels> cells_;
+};
+
+// Exact depths of recently probed points, direct-mapped by the point's bits.
+class DepthMemo {
+ public:
+  template <class Exact>
+  double get(geometry::Point q, Exact&& exact) {
+    const uint64_t x = std::bit_cast<uint64_t>(q.x), y = std::bit_cast<uint64_t>(q.y);
+    Entry& e = slots_[((x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full)) >> (64 - kBits)];
+    if (e.used && e.x == x && e.y == y) return e.depth;
+    e = {x, y, exact(q), true};
+    return e.depth;
+  }
+
+ private:
+  struct Entry {
+    uint64_t x = 0, y = 0;
+    double depth = 0.0;
+    bool used = false;
+  };
+  static constexpr int kBits = 12;
+  std::array<Entry, size_t{1} << kBits> slots_{};
 };
 
 }  // namespace kerf::planner

@@ -22,6 +22,7 @@ WasteMap::WasteMap(const geometry::Outline& target, double tol) : tol_(tol) {
   }
   tree_ = std::make_unique<geometry::cgal::SegmentTree>(std::move(segs));
   grid_ = std::make_unique<DepthGrid>();
+  memo_ = std::make_unique<DepthMemo>();
 }
 
 WasteMap::~WasteMap() = default;
@@ -34,6 +35,10 @@ double WasteMap::clearance(Point q) const {
 
 double WasteMap::depth(Point q) const {
   if (tree_->empty()) return -INFINITY;
+  return memo_->get(q, [this](Point p) { return exact_depth(p); });
+}
+
+double WasteMap::exact_depth(Point q) const {
   const auto hit = tree_->nearest(q);
   if (hit.distance == 0.0) return 0.0;
   const auto& segs = tree_->segments();

@@ -16,6 +16,7 @@ class SegmentTree;
 namespace kerf::planner {
 
 class DepthGrid;
+class DepthMemo;
 
 // Not thread-safe: probes fill a cache (one plan, one thread).
 class WasteMap {
@@ -41,11 +42,13 @@ class WasteMap {
  private:
   // depth(q) > tol, from the grid when it decides, else from the exact depth.
   bool beyond_tol(geometry::Point q) const;
+  double exact_depth(geometry::Point q) const;
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop
   };
   std::unique_ptr<geometry::cgal::SegmentTree> tree_;
-  std::unique_ptr<DepthGrid> grid_;  // a cache of exact depths: filled by const probes
+  std::unique_ptr<DepthGrid> grid_;  // caches of exact depths: filled by const probes
+  std::unique_ptr<DepthMemo> memo_;
   std::vector<Edge> edges_;
   double tol_;
 };
