@@ -11,6 +11,7 @@
 #include "formats/isolated_call.hpp"
 #include "geometry/chain.hpp"
 #include "geometry/outline.hpp"
+#include "geometry/point_budget.hpp"
 #include "geometry/region.hpp"
 #include "geometry/tolerance.hpp"
 
@@ -36,6 +37,8 @@ struct ReadOptions {
   geometry::LoopMode loops = geometry::LoopMode::Region;
   // Meshes: assimp runs in a child process under these limits (formats/isolated_call.hpp).
   ChildLimits mesh_limits;
+  // The points one drawing may flatten to (geometry/point_budget.hpp); lowered only by tests.
+  size_t max_points = geometry::kMaxDrawingPoints;
 };
 
 struct Drawing {

@@ -38,6 +38,7 @@
 #include "formats/readers.hpp"
 #include "formats/size_limit.hpp"
 #include "geometry/cgal/polygon_union.hpp"
+#include "geometry/point_budget.hpp"
 #include "geometry/ring.hpp"
 
 namespace kerf::formats {
@@ -114,7 +115,10 @@ struct Section {
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 
-Section slice(const Soup& soup, double z, const geometry::Tolerances& tol) {
+// Every triangle the plane crosses gives one point of the section, counted against `budget` as it
+// is found.
+Section slice(const std::string& path, const Soup& soup, double z, const geometry::Tolerances& tol,
+              geometry::PointBudget& budget) {
   // At the lowest z nothing lies below the plane; perturb upwards there instead.
   const bool on_plane_is_above = z > soup.zmin;
   auto above = [&](uint32_t v) {
@@ -150,6 +154,12 @@ Section slice(const Soup& soup, double z, const geometry::Tolerances& tol) {
     if (up[1] != up[0] && up[1] != up[2]) lone = 1;
     if (up[2] != up[0] && up[2] != up[1]) lone = 2;
     const uint32_t a = t.v[lone], b = t.v[(lone + 1) % 3], c = t.v[(lone + 2) % 3];
+    try {
+      budget.take(1);
+    } catch (const geometry::PointLimitError& e) {
+      throw InputError(path, face_name(soup, t), "the section has more than " + std::to_string(e.limit()) +
+                                                   " points (kerf's limit)");
+    }
     tri.push_back(ti);
     for (uint32_t other : {b, c}) {
       const uint64_t key = (static_cast<uint64_t>(std::min(a, other)) << 32) | std::max(a, other);
@@ -302,6 +312,7 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
                          " point and line primitives");
 
   std::vector<Piece> pieces;
+  geometry::PointBudget budget(options.max_points);  // the section's points, or the silhouette's corners
   std::string what;  // the outline mode, for messages
   if (options.mesh_outline == MeshOutline::Section) {
     const double z = options.slice_z.value_or(0.5 * (soup.zmin + soup.zmax));
@@ -315,7 +326,7 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
     what = "section at z = " + mm(z);
     d.warnings.push_back(what + (options.slice_z ? " (--slice-z" : " (the middle") +
                          "; the mesh's z range is " + z_range(soup) + ")");
-    Section section = slice(soup, z, options.tol);
+    Section section = slice(path, soup, z, options.tol, budget);
     if (section.empty_loops > 0)
       d.warnings.push_back("dropped " + std::to_string(section.empty_loops) +
                            " section loop(s) without area where the plane only grazes the mesh");
@@ -329,6 +340,10 @@ Drawing read_mesh(const std::string& path, const ReadOptions& options) {
     std::vector<Polyline> triangles;
     triangles.reserve(soup.triangles.size());
     for (const Triangle& t : soup.triangles) {
+      if (!budget.fits(3))
+        throw InputError(path, face_name(soup, t), "the silhouette unites more than " +
+                                                       std::to_string(budget.limit()) + " triangle corners (kerf's limit)");
+      budget.take(3);
       Polyline p;
       for (uint32_t v : t.v) p.push_back({soup.vertices[v].x, soup.vertices[v].y});
       triangles.push_back(std::move(p));

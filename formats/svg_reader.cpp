@@ -110,6 +110,7 @@ Drawing read_svg(const std::string& path, const ReadOptions& options) {
   svg::Shared shared;
   shared.file = path;
   shared.options = &options;
+  shared.points = geometry::PointBudget(options.max_points);
   Drawing drawing;
   drawing.path = path;
   drawing.format = "svg";

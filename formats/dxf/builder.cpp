@@ -8,17 +8,10 @@
 #include "formats/input_error.hpp"
 
 namespace kerf::formats::dxf {
-namespace {
-
-// Points of the flattened drawing: keeps a small hostile file from expanding into gigabytes
-// (tests/formats/limits_test.cpp).
-constexpr size_t kMaxPoints = 20'000'000;
-
-}  // namespace
 
 Builder::Builder(const std::string& file, const ReadOptions& options, const Scan& scan,
                  const std::vector<Data>& data, Drawing& drawing)
-    : file_(file), opt_(options), scan_(scan), data_(data), drawing_(drawing) {
+    : file_(file), opt_(options), scan_(scan), data_(data), drawing_(drawing), points_(options.max_points) {
   for (const std::string& l : options.layers) keep_.insert(upper(l));
 }
 
@@ -75,16 +68,21 @@ void Builder::entity(size_t id, const std::string& layer, const Context& ctx) {
   }
   if (std::holds_alternative<std::monostate>(d))
     fail(id, layer, ctx, "dxflib could not read this entity");
-  if (const auto* l = std::get_if<LineE>(&d)) {
-    emit(id, layer, ctx, ctx.m, {l->a, l->b}, false);
-  } else if (const auto* a = std::get_if<ArcE>(&d)) {
-    arc(id, layer, ctx, *a);
-  } else if (const auto* e = std::get_if<EllipseE>(&d)) {
-    ellipse(id, layer, ctx, *e);
-  } else if (const auto* p = std::get_if<PolyE>(&d)) {
-    polyline(id, layer, ctx, *p);
-  } else if (const auto* s = std::get_if<SplineE>(&d)) {
-    spline(id, layer, ctx, *s);
+  try {
+    if (const auto* l = std::get_if<LineE>(&d)) {
+      points_.take(1);  // like a polyline's vertex: the chain it joins shares its other end
+      emit(id, layer, ctx, ctx.m, {l->a, l->b}, false);
+    } else if (const auto* a = std::get_if<ArcE>(&d)) {
+      arc(id, layer, ctx, *a);
+    } else if (const auto* e = std::get_if<EllipseE>(&d)) {
+      ellipse(id, layer, ctx, *e);
+    } else if (const auto* p = std::get_if<PolyE>(&d)) {
+      polyline(id, layer, ctx, *p);
+    } else if (const auto* s = std::get_if<SplineE>(&d)) {
+      spline(id, layer, ctx, *s);
+    }
+  } catch (const g::PointLimitError& e) {  // the entity being flattened when the budget ran out
+    fail(id, layer, ctx, e.what());
   }
 }
 
@@ -106,19 +104,8 @@ void Builder::check_size(size_t id, const std::string& layer, const Context& ctx
     fail(id, layer, ctx, std::string(what) + " of " + num(mm) + " mm is absurdly large");
 }
 
-// Refuses, before flattening, an entity that would take the drawing past kMaxPoints.
-void Builder::budget(size_t id, const std::string& layer, const Context& ctx, double estimate) const {
-  if (!(static_cast<double>(points_) + estimate <= static_cast<double>(kMaxPoints)))
-    fail(id, layer, ctx, "the drawing flattens to more than " + std::to_string(kMaxPoints) +
-                             " points at this chord tolerance");
-}
-
 void Builder::emit(size_t id, const std::string& layer, const Context& ctx, const Affine& m,
                    Polyline pts, bool closed) {
-  points_ += pts.size();
-  if (points_ > kMaxPoints)
-    fail(id, layer, ctx, "the drawing flattens to more than " + std::to_string(kMaxPoints) +
-                             " points");
   for (Point& p : pts) {
     p = m.apply(p);
     if (!g::is_finite(p)) fail(id, layer, ctx, "a coordinate is not a finite number");

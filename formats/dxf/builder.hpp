@@ -7,7 +7,8 @@
 // collector.hpp). Private to the DXF reader.
 //
 // The class is one walk over the drawing; its parts live in one file per job:
-//   builder.cpp   the walk, the layer rules, entity dispatch, the point budget and emit();
+//   builder.cpp   the walk, the layer rules, entity dispatch (where the point budget's refusal
+//                 is named) and emit();
 //   curves.cpp    ARC, CIRCLE and ELLIPSE;      polylines.cpp  LWPOLYLINE, POLYLINE and bulges;
 //   splines.cpp   SPLINE (NURBS and fit points); blocks.cpp    INSERT expansion;
 //   warnings.cpp  the skipped-entity warnings and the summaries for "nothing to cut".
@@ -30,6 +31,7 @@
 #include "formats/dxf/entities.hpp"
 #include "formats/dxf/records.hpp"
 #include "geometry/chain.hpp"
+#include "geometry/point_budget.hpp"
 
 namespace kerf::formats::dxf {
 
@@ -81,7 +83,6 @@ class Builder {
   double local_tol(const Affine& m) const { return opt_.tol.chord / m.stretch(); }
   void check_size(size_t id, const std::string& layer, const Context& ctx, const Affine& m,
                   double length, const char* what) const;
-  void budget(size_t id, const std::string& layer, const Context& ctx, double estimate) const;
   void emit(size_t id, const std::string& layer, const Context& ctx, const Affine& m,
             Polyline pts, bool closed);
 
@@ -119,7 +120,7 @@ class Builder {
   std::set<std::string> kept_layers_;
   std::vector<geometry::Piece> pieces_;
   std::vector<std::string> stack_;
-  size_t points_ = 0;
+  g::PointBudget points_;  // every entity flattens against it, INSERT copies included
   size_t inserts_ = 0;
   Bag unsupported_, paper_, tilted_, degenerate_, flattened3d_, fitted_, filtered_, hidden_;
 };

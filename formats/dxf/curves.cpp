@@ -20,8 +20,7 @@ void Builder::arc(size_t id, const std::string& layer, const Context& ctx, const
     if (sweep <= 1e-12) sweep += 360.0;  // equal angles: AutoCAD draws a full circle
   }
   const bool full = std::abs(sweep - 360.0) < 1e-9;
-  budget(id, layer, ctx, sweep * kPi / 180 / g::arc_step(a.r, local_tol(*m)));
-  Polyline pts = g::flatten_arc(a.c, a.r, a.a0 * kPi / 180, sweep * kPi / 180, local_tol(*m));
+  Polyline pts = g::flatten_arc(a.c, a.r, a.a0 * kPi / 180, sweep * kPi / 180, local_tol(*m), points_);
   if (full) pts.back() = pts.front();
   emit(id, layer, ctx, *m, std::move(pts), full);
 }
@@ -50,8 +49,7 @@ void Builder::ellipse(size_t id, const std::string& layer, const Context& ctx, c
   // sagitta of a step dt is at most a dt^2 / 8 (at the ends of the major axis, where
   // the speed is b): asking for tol * (b/a)^2 gives the step that keeps it within tol.
   const double ratio = std::min(e.ratio, 1.0);
-  budget(id, layer, ctx, (t1 - t0) / g::arc_step(major, local_tol(*m)));
-  Polyline pts = g::flatten_ellipse(e.c, e.major, ratio, t0, t1, local_tol(*m) * ratio * ratio);
+  Polyline pts = g::flatten_ellipse(e.c, e.major, ratio, t0, t1, local_tol(*m) * ratio * ratio, points_);
   if (full) pts.back() = pts.front();
   emit(id, layer, ctx, *m, std::move(pts), full);
 }

@@ -21,10 +21,11 @@ double bulge_radius(double c, double bulge) {
   return c * (1 + bulge * bulge) / (4 * std::abs(bulge));
 }
 
-void append_bulge(Polyline& out, Point a, Point b, double bulge, double tol) {
+void append_bulge(Polyline& out, Point a, Point b, double bulge, double tol, g::PointBudget& budget) {
   const double c = g::distance(a, b);
   if (c == 0) return;
   if (std::abs(bulge) < kStraightBulge) {
+    budget.take(1);
     out.push_back(b);
     return;
   }
@@ -32,27 +33,17 @@ void append_bulge(Polyline& out, Point a, Point b, double bulge, double tol) {
   const double r = bulge_radius(c, bulge);
   const Point left{-(b.y - a.y) / c, (b.x - a.x) / c};
   const Point centre = 0.5 * (a + b) + (c * (1 - bulge * bulge) / (4 * bulge)) * left;
-  Polyline arc = g::flatten_arc(centre, r, std::atan2(a.y - centre.y, a.x - centre.x), theta, tol);
+  Polyline arc = g::flatten_arc(centre, r, std::atan2(a.y - centre.y, a.x - centre.x), theta, tol, budget);
   arc.back() = b;
   out.insert(out.end(), arc.begin() + 1, arc.end());
 }
 
-// How many points flattening gives, for the point budget: the vertices and each arc's steps.
-double point_estimate(const std::vector<Vtx>& v, bool closed, double tol) {
-  double estimate = static_cast<double>(v.size());
-  for (size_t i = 0; i + 1 < v.size() || (closed && i < v.size()); ++i) {
-    const double b = v[i].bulge, c = g::distance(v[i].p, v[(i + 1) % v.size()].p);
-    if (is_arc(b) && c > 0)
-      estimate += 4 * std::atan(std::abs(b)) / g::arc_step(bulge_radius(c, b), tol);
-  }
-  return estimate;
-}
-
-Polyline flatten_bulges(const std::vector<Vtx>& v, bool closed, double tol) {
+Polyline flatten_bulges(const std::vector<Vtx>& v, bool closed, double tol, g::PointBudget& budget) {
+  budget.take(closed ? 2 : 1);  // the first point, and its repeat at the end of a closed one
   Polyline pts{v[0].p};
   const size_t segs = closed ? v.size() : v.size() - 1;
   for (size_t i = 0; i < segs; ++i)
-    append_bulge(pts, v[i].p, v[(i + 1) % v.size()].p, v[i].bulge, tol);
+    append_bulge(pts, v[i].p, v[(i + 1) % v.size()].p, v[i].bulge, tol, budget);
   if (closed) pts.push_back(pts.front());
   return pts;
 }
@@ -81,9 +72,7 @@ void Builder::polyline(size_t id, const std::string& layer, const Context& ctx, 
     return;
   }
   check_bulges(id, layer, ctx, *m, v, closed);
-  const double tol = local_tol(*m);
-  budget(id, layer, ctx, point_estimate(v, closed, tol));
-  emit(id, layer, ctx, *m, flatten_bulges(v, closed, tol), closed);
+  emit(id, layer, ctx, *m, flatten_bulges(v, closed, local_tol(*m), points_), closed);
 }
 
 // A POLYLINE's vertices follow it as VERTEX records; spline frame points (flag 16) are not drawn.

@@ -18,8 +18,9 @@ namespace {
 // the square of the degree (tests/formats/dxf_reader_test.cpp, DxfBadInput.GeneratedFiles).
 constexpr int kMaxSplineDegree = 25;
 
-// Points flatten_nurbs gives, for the point budget. Heuristic bound: the curve is no longer
-// and turns no more than its control polygon.
+// Points flatten_nurbs gives, for refusing before it runs (its evaluations cost up to the square
+// of the degree a point). Heuristic bound: the curve is no longer and turns no more than its
+// control polygon.
 double point_estimate(const std::vector<Point>& control, double tol) {
   double polygon = 0;
   for (size_t i = 1; i < control.size(); ++i) polygon += g::distance(control[i - 1], control[i]);
@@ -38,11 +39,11 @@ void Builder::spline(size_t id, const std::string& layer, const Context& ctx, co
   if (!s.control.empty()) {
     if (s.degree < 1 || s.degree > kMaxSplineDegree)
       fail(id, layer, ctx, "bad spline data: degree " + std::to_string(s.degree));
-    budget(id, layer, ctx, point_estimate(s.control, tol));
+    if (!points_.fits(point_estimate(s.control, tol))) throw g::PointLimitError(points_.limit());
     std::vector<double> w = s.weights;
     if (std::all_of(w.begin(), w.end(), [](double x) { return x == 1.0; })) w.clear();
     try {
-      pts = g::flatten_nurbs(s.degree, s.knots, s.control, w, tol);
+      pts = g::flatten_nurbs(s.degree, s.knots, s.control, w, tol, points_);
     } catch (const std::invalid_argument& e) {
       fail(id, layer, ctx, std::string("bad spline data: ") + e.what());
     }
@@ -64,8 +65,8 @@ Polyline Builder::fit_spline(size_t id, const std::string& layer, const Context&
   } catch (const std::invalid_argument& e) {
     fail(id, layer, ctx, std::string("bad spline data: no control points, and ") + e.what());
   }
-  budget(id, layer, ctx, point_estimate(b.control, tol));
-  return g::flatten_nurbs(3, b.knots, b.control, {}, tol);
+  if (!points_.fits(point_estimate(b.control, tol))) throw g::PointLimitError(points_.limit());
+  return g::flatten_nurbs(3, b.knots, b.control, {}, tol, points_);
 }
 
 }  // namespace kerf::formats::dxf

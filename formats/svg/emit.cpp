@@ -18,35 +18,37 @@ namespace {
 // squeeze never lengthens anything, so chords stay within local_tol. (geometry::flatten_ellipse
 // sizes its steps for the tightest radius b^2/a, which lets the chord error at the ends of the
 // major axis grow to tol * (a/b)^2.)
-Polyline flatten_elliptical_arc(const Segment& s, double local_tol) {
+Polyline flatten_elliptical_arc(const Segment& s, double local_tol, geometry::PointBudget& budget) {
   const double r = std::max(s.rx, s.ry);
   const double c = std::cos(s.phi), sn = std::sin(s.phi);
   const double kx = s.rx / r, ky = s.ry / r;
   const Affine squeeze{c * kx, sn * kx, -sn * ky, c * ky, s.centre.x, s.centre.y};
-  Polyline part = geometry::flatten_arc({0, 0}, r, s.theta, s.sweep, local_tol);
+  Polyline part = geometry::flatten_arc({0, 0}, r, s.theta, s.sweep, local_tol, budget);
   for (Point& q : part) q = squeeze.apply(q);
   return part;
 }
 
 // The subpath as a polyline in the element's user space, each command ending exactly where the
-// next starts.
-Polyline flatten_subpath(const Subpath& sp, double local_tol) {
+// next starts; every point counted against the file's budget before it is stored.
+Polyline flatten_subpath(const Subpath& sp, double local_tol, geometry::PointBudget& budget) {
+  budget.take(1);
   Polyline local{sp.start};
   for (const Segment& s : sp.segments) {
     const Point from = local.back();
     Polyline part;
     switch (s.kind) {
       case Segment::Line:
+        budget.take(1);
         local.push_back(s.end);
         continue;
       case Segment::Quad:
-        part = geometry::flatten_quadratic(from, s.p1, s.end, local_tol);
+        part = geometry::flatten_quadratic(from, s.p1, s.end, local_tol, budget);
         break;
       case Segment::Cubic:
-        part = geometry::flatten_cubic(from, s.p1, s.p2, s.end, local_tol);
+        part = geometry::flatten_cubic(from, s.p1, s.p2, s.end, local_tol, budget);
         break;
       case Segment::Arc:
-        part = flatten_elliptical_arc(s, local_tol);
+        part = flatten_elliptical_arc(s, local_tol, budget);
         break;
     }
     part.back() = s.end;  // exactly where the next command starts
@@ -84,10 +86,15 @@ void Node::emit() {
   int index = 0;
   for (const Subpath& sp : subpaths_) {
     ++index;
-    const Polyline local = flatten_subpath(sp, local_tol);
-    Polyline mm = map_to_mm(local, to_mm);
     const std::string origin =
         subpaths_.size() > 1 ? where + ", subpath " + std::to_string(index) : where;
+    Polyline local;
+    try {
+      local = flatten_subpath(sp, local_tol, shared_->points);
+    } catch (const geometry::PointLimitError& e) {
+      throw InputError(shared_->file, origin, e.what());
+    }
+    Polyline mm = map_to_mm(local, to_mm);
     hand_over(sp, local, std::move(mm), origin, style);
   }
 }

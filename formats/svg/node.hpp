@@ -28,6 +28,7 @@
 #include "formats/svg/affine.hpp"
 #include "formats/svg/element.hpp"
 #include "formats/svg/viewport.hpp"
+#include "geometry/point_budget.hpp"
 
 namespace kerf::formats::svg {
 
@@ -55,6 +56,7 @@ struct Shared {
   size_t elements = 0;
   size_t filled_elements = 0;  // numbers the filled elements' loop groups
   size_t empty_subpaths = 0;
+  geometry::PointBudget points;  // every subpath flattens against it, `use` copies included
   // describe() per drawn element, kept: a `use` fan-out draws one element many times, and
   // finding its start line scans back along the line (a one-line file: the whole file).
   std::unordered_map<const xmlNode*, std::string> descriptions;

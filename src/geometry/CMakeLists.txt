@@ -4,7 +4,7 @@ kerf_library(kerf_geometry_cgal
   PRIVATE_DEPS CGAL::CGAL)
 
 kerf_library(kerf_geometry
-  SOURCES ring.cpp flatten.cpp chain.cpp outline.cpp offset.cpp validate.cpp region.cpp fit_spline.cpp
+  SOURCES ring.cpp flatten.cpp point_budget.cpp chain.cpp outline.cpp offset.cpp validate.cpp region.cpp fit_spline.cpp
   PRIVATE_DEPS kerf_geometry_cgal Boost::boost Eigen3::Eigen)
 
 # Invariant checks (geometry/invariant.hpp) are on in Debug builds; this turns them on in any.

@@ -11,14 +11,19 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // Never fewer segments than this on a full turn, so tiny circles stay round in reports.
 constexpr int kMinSegmentsPerTurn = 16;
-// Guard against absurd tolerances creating billions of points.
-constexpr int kMaxSegments = 1 << 20;
+// Segments n (at least one) and the n + 1 points taken from the budget, before any is stored:
+// an absurd tolerance is refused there, not clamped into chords beyond it.
+size_t counted(double n, PointBudget& budget) {
+  n = std::max(n, 1.0);  // NaN stays NaN
+  budget.take(n + 1);  // refuses NaN too
+  return static_cast<size_t>(n);
+}
 
-int segments_for(double sweep, double step) {
+size_t segments_for(double sweep, double step, PointBudget& budget) {
   const double turn_fraction = std::abs(sweep) / (2.0 * kPi);
-  const int by_tol = static_cast<int>(std::ceil(std::abs(sweep) / step));
-  const int by_min = static_cast<int>(std::ceil(turn_fraction * kMinSegmentsPerTurn));
-  return std::clamp(std::max(by_tol, by_min), 1, kMaxSegments);
+  const double by_tol = std::ceil(std::abs(sweep) / step);
+  const double by_min = std::ceil(turn_fraction * kMinSegmentsPerTurn);
+  return counted(std::max(by_tol, by_min), budget);  // a NaN step stays NaN: refused
 }
 
 }  // namespace
@@ -28,58 +33,58 @@ double arc_step(double radius, double chord_tol) {
   return 2.0 * std::acos(1.0 - chord_tol / radius);
 }
 
-Polyline flatten_arc(Point centre, double radius, double start, double sweep, double chord_tol) {
-  const int n = segments_for(sweep, arc_step(radius, chord_tol));
+Polyline flatten_arc(Point centre, double radius, double start, double sweep, double chord_tol,
+                     PointBudget& budget) {
+  const size_t n = segments_for(sweep, arc_step(radius, chord_tol), budget);
   Polyline out;
   out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    const double a = start + sweep * i / n;
+  for (size_t i = 0; i <= n; ++i) {
+    const double a = start + sweep * static_cast<double>(i) / static_cast<double>(n);
     out.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
   }
   return out;
 }
 
 Polyline flatten_ellipse(Point centre, Point major, double ratio, double t0, double t1,
-                         double chord_tol) {
+                         double chord_tol, PointBudget& budget) {
   const double a = norm(major);
   const double b = std::abs(ratio) * a;
   const Point u = a > 0 ? (1.0 / a) * major : Point{1, 0};
   const Point v{-u.y, u.x};
   // In the parameter t the chord error is worst at the ends of the major axis, where it is
   // a * dt^2 / 8: the same step as a circle of the major radius.
-  const int n = segments_for(t1 - t0, arc_step(std::max(a, 1e-12), chord_tol));
+  const size_t n = segments_for(t1 - t0, arc_step(std::max(a, 1e-12), chord_tol), budget);
   Polyline out;
   out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    const double t = t0 + (t1 - t0) * i / n;
+  for (size_t i = 0; i <= n; ++i) {
+    const double t = t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(n);
     out.push_back(centre + (a * std::cos(t)) * u + (b * std::sin(t)) * v);
   }
   return out;
 }
 
-Polyline flatten_quadratic(Point p0, Point p1, Point p2, double chord_tol) {
+Polyline flatten_quadratic(Point p0, Point p1, Point p2, double chord_tol, PointBudget& budget) {
   // A quadratic's chord error with n uniform steps is |p0 - 2p1 + p2| / (4 n^2).
   const double dd = norm(p0 - 2.0 * p1 + p2);
-  const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(dd / (4.0 * chord_tol)))), 1,
-                           kMaxSegments);
+  const size_t n = counted(std::ceil(std::sqrt(dd / (4.0 * chord_tol))), budget);
   Polyline out;
   out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n, s = 1.0 - t;
+  for (size_t i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n), s = 1.0 - t;
     out.push_back(s * s * p0 + 2.0 * s * t * p1 + t * t * p2);
   }
   return out;
 }
 
-Polyline flatten_cubic(Point p0, Point p1, Point p2, Point p3, double chord_tol) {
+Polyline flatten_cubic(Point p0, Point p1, Point p2, Point p3, double chord_tol,
+                       PointBudget& budget) {
   // With L the larger second difference, n = sqrt(3 L / (4 tol)) uniform steps suffice.
   const double dd = std::max(norm(p0 - 2.0 * p1 + p2), norm(p1 - 2.0 * p2 + p3));
-  const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(0.75 * dd / chord_tol))), 1,
-                           kMaxSegments);
+  const size_t n = counted(std::ceil(std::sqrt(0.75 * dd / chord_tol)), budget);
   Polyline out;
   out.reserve(n + 1);
-  for (int i = 0; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n, s = 1.0 - t;
+  for (size_t i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n), s = 1.0 - t;
     out.push_back(s * s * s * p0 + 3.0 * s * s * t * p1 + 3.0 * s * t * t * p2 + t * t * t * p3);
   }
   return out;
@@ -137,7 +142,7 @@ double distance_to_chord(Point p, Point a, Point b) {
 }
 
 void refine(const Nurbs& c, double u0, Point a, double u1, Point b, double tol, int depth,
-            Polyline& out) {
+            Polyline& out, PointBudget& budget) {
   const double um = 0.5 * (u0 + u1);
   const Point m = c.at(um);
   // Test two interior points as well as the middle, so an S-bend whose middle lies on
@@ -147,17 +152,18 @@ void refine(const Nurbs& c, double u0, Point a, double u1, Point b, double tol, 
   const double err = std::max({distance_to_chord(m, a, b), distance_to_chord(q1, a, b),
                                distance_to_chord(q3, a, b)});
   if (depth <= 0 || err <= tol) {
+    budget.take(1);
     out.push_back(b);
     return;
   }
-  refine(c, u0, a, um, m, tol, depth - 1, out);
-  refine(c, um, m, u1, b, tol, depth - 1, out);
+  refine(c, u0, a, um, m, tol, depth - 1, out, budget);
+  refine(c, um, m, u1, b, tol, depth - 1, out, budget);
 }
 
 }  // namespace
 
 Polyline flatten_nurbs(int degree, std::span<const double> knots, std::span<const Point> control,
-                       std::span<const double> weights, double chord_tol) {
+                       std::span<const double> weights, double chord_tol, PointBudget& budget) {
   if (degree < 1) throw std::invalid_argument("spline degree must be at least 1");
   if (control.size() < static_cast<size_t>(degree) + 1)
     throw std::invalid_argument("spline has fewer control points than degree + 1");
@@ -173,14 +179,42 @@ Polyline flatten_nurbs(int degree, std::span<const double> knots, std::span<cons
   const Nurbs c{degree, knots, control, weights};
   const double u_begin = knots[degree];
   const double u_end = knots[control.size()];
+  budget.take(1);
   Polyline out{c.at(u_begin)};
   // Refine each non-empty knot span separately: a span is where the curve is smooth.
   for (size_t i = degree; i < control.size(); ++i) {
     const double u0 = std::max(knots[i], u_begin), u1 = std::min(knots[i + 1], u_end);
     if (u1 <= u0) continue;
-    refine(c, u0, c.at(u0), u1, c.at(u1), chord_tol, 20, out);
+    refine(c, u0, c.at(u0), u1, c.at(u1), chord_tol, 20, out, budget);
   }
   return out;
+}
+
+Polyline flatten_arc(Point centre, double radius, double start, double sweep, double chord_tol) {
+  PointBudget own;
+  return flatten_arc(centre, radius, start, sweep, chord_tol, own);
+}
+
+Polyline flatten_ellipse(Point centre, Point major, double ratio, double t0, double t1,
+                         double chord_tol) {
+  PointBudget own;
+  return flatten_ellipse(centre, major, ratio, t0, t1, chord_tol, own);
+}
+
+Polyline flatten_quadratic(Point p0, Point p1, Point p2, double chord_tol) {
+  PointBudget own;
+  return flatten_quadratic(p0, p1, p2, chord_tol, own);
+}
+
+Polyline flatten_cubic(Point p0, Point p1, Point p2, Point p3, double chord_tol) {
+  PointBudget own;
+  return flatten_cubic(p0, p1, p2, p3, chord_tol, own);
+}
+
+Polyline flatten_nurbs(int degree, std::span<const double> knots, std::span<const Point> control,
+                       std::span<const double> weights, double chord_tol) {
+  PointBudget own;
+  return flatten_nurbs(degree, knots, control, weights, chord_tol, own);
 }
 
 }  // namespace kerf::geometry
