@@ -1,6 +1,10 @@
 #include "formats/svg/document.hpp"
 
+#include <libxml/globals.h>
+#include <libxml/xmlerror.h>
+
 #include <algorithm>
+#include <new>
 #include <vector>
 
 #include "formats/read_file.hpp"
@@ -20,19 +24,45 @@ constexpr int kMaxElementDepth = 256;
 struct XmlErrors {
   std::vector<std::string> messages;
   int first_line = 0;
+  // A failed allocation (under --max-memory) can leave a truncated document that looks
+  // well-formed: it is std::bad_alloc, not a message about the drawing.
+  bool out_of_memory = false;
 };
 
 // libxml2 reports through the parser context only: nothing reaches stderr.
 void collect_xml_error(void* user, xmlErrorPtr err) {
   auto* ctxt = static_cast<xmlParserCtxtPtr>(user);
   auto* errors = static_cast<XmlErrors*>(ctxt->_private);
-  if (!errors || !err || err->level < XML_ERR_ERROR) return;
+  if (!errors || !err) return;
+  if (err->code == XML_ERR_NO_MEMORY) errors->out_of_memory = true;
+  if (err->level < XML_ERR_ERROR) return;
   if (errors->messages.empty()) errors->first_line = err->line;
   // One line per message: libxml2 puts the offending bytes of an encoding error on a second.
   std::string m = trim(err->message ? err->message : "unknown XML error");
   std::replace(m.begin(), m.end(), '\n', ' ');
   errors->messages.push_back(m);
 }
+
+// Errors raised outside the parser context (its input and text buffers failing to grow) go to
+// this thread's structured handler: kept from stderr, and a failed allocation noted.
+void note_buffer_error(void* user, xmlErrorPtr err) {
+  if (err && err->code == XML_ERR_NO_MEMORY) static_cast<XmlErrors*>(user)->out_of_memory = true;
+}
+
+// Installs note_buffer_error for one parse and restores the handler it found.
+class BufferErrors {
+ public:
+  explicit BufferErrors(XmlErrors& errors) : handler_(xmlStructuredError), context_(xmlStructuredErrorContext) {
+    xmlSetStructuredErrorFunc(&errors, note_buffer_error);
+  }
+  ~BufferErrors() { xmlSetStructuredErrorFunc(context_, handler_); }
+  BufferErrors(const BufferErrors&) = delete;
+  BufferErrors& operator=(const BufferErrors&) = delete;
+
+ private:
+  xmlStructuredErrorFunc handler_;
+  void* context_;
+};
 
 struct CtxtFree {
   void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
@@ -59,8 +89,13 @@ std::unique_ptr<xmlDoc, DocFree> parse_xml(const std::string& path, const std::s
   // No network, no DTD loading, no entity substitution: a drawing needs none of them.
   const int opts = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOERROR |
                    XML_PARSE_NOWARNING | XML_PARSE_HUGE;
-  std::unique_ptr<xmlDoc, DocFree> doc(xmlCtxtReadMemory(
-      ctxt.get(), bytes.data(), static_cast<int>(bytes.size()), path.c_str(), nullptr, opts));
+  std::unique_ptr<xmlDoc, DocFree> doc;
+  {
+    const BufferErrors watch(errors);
+    doc.reset(xmlCtxtReadMemory(ctxt.get(), bytes.data(), static_cast<int>(bytes.size()), path.c_str(), nullptr,
+                                opts));
+  }
+  if (errors.out_of_memory || ctxt->errNo == XML_ERR_NO_MEMORY) throw std::bad_alloc();
   if (!errors.messages.empty() || !doc || !ctxt->wellFormed) {
     std::string reason = "not well-formed XML: ";
     reason += errors.messages.empty() ? "the parser gave up" : errors.messages.front();

@@ -1,6 +1,6 @@
 kerf_library(kerf_cli
   SOURCES read_options.cpp info_command.cpp plan_command.cpp plan_summary.cpp check_command.cpp report_command.cpp
-          view_command.cpp diff_command.cpp memory_limit.cpp
+          view_command.cpp diff_command.cpp memory_limit.cpp memory_option.cpp
   PUBLIC_DEPS kerf_formats CLI11::CLI11 kerf_check
   PRIVATE_DEPS nlohmann_json::nlohmann_json kerf_pipeline kerf_planner kerf_timing kerf_exporters kerf_format_profile
                kerf_format_atomic kerf_exporter_report kerf_exporter_gcode kerf_view

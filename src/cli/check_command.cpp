@@ -9,6 +9,7 @@
 
 #include "check/check.hpp"
 #include "cli/commands.hpp"
+#include "cli/memory_option.hpp"
 #include "cli/read_options.hpp"
 #include "formats/readers.hpp"
 #include "formats/trajectory.hpp"
@@ -24,6 +25,7 @@ struct CheckArgs {
   std::optional<double> kerf;
   bool json = false;
   size_t show = 3;
+  std::string max_memory;  // "" = the default (cli/memory_option.hpp)
   ReaderArgs reader;
 };
 
@@ -150,9 +152,13 @@ ExitStatus run_check(const CheckArgs& a) {
     if (a.json) std::cout << Json{{"ok", false}, {"error", message}}.dump(2) << "\n";
     return ExitStatus::Failed;
   };
+  if (!apply_memory_option(a.max_memory, "check")) return ExitStatus::Failed;
+  const std::string* reading = &a.trajectory;  // the file an allocation failure names
   try {
     const formats::Trajectory tr = formats::read_trajectory(a.trajectory);
+    reading = &a.against;
     const formats::Drawing drawing = formats::read_drawing(a.against, to_read_options(a.reader));
+    reading = &a.trajectory;  // the plan file's stretches are few; the check works on the trajectory
     std::optional<std::string> plan = a.plan;
     std::string plan_note;
     if (!plan) {
@@ -191,6 +197,8 @@ ExitStatus run_check(const CheckArgs& a) {
     return fail(a.against + ": " + e.what());
   } catch (const std::invalid_argument& e) {
     return fail(e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(out_of_memory(*reading));
   }
 }
 
@@ -210,6 +218,7 @@ void add_check_command(CLI::App& app, ExitStatus& status) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--show", args->show, "Violations shown per kind in the text output")->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (see docs/check.md) instead of text");
+  add_memory_option(*cmd, args->max_memory);
   add_reader_options(*cmd, args->reader);
   cmd->callback([args, &status] { status = run_check(*args); });
 }

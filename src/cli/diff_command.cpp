@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/memory_option.hpp"
 #include "diff/figures.hpp"
 #include "diff/log.hpp"
 #include "diff/match.hpp"
@@ -26,6 +27,7 @@ struct DiffArgs {
   bool json = false;
   std::optional<double> max_error;
   double coverage_tolerance = diff::kCoverageToleranceMm;
+  std::string max_memory;  // "" = the default (cli/memory_option.hpp)
 };
 
 // A run log names the program it ran: say so when it is not this plan.
@@ -43,9 +45,12 @@ void check_program(const DiffArgs& a, const diff::Log& log) {
               << sha.substr(0, 12) << "...)\n";
 }
 
-ExitStatus run_diff(const DiffArgs& a) {
+// `reading` is set to the file an allocation failure would name: the plan, then the log.
+ExitStatus run_diff(const DiffArgs& a, const std::string*& reading) {
+  reading = &a.plan;
   const formats::Trajectory trajectory = formats::read_trajectory(a.plan);
   const diff::PlanPath plan(trajectory, a.plan);
+  reading = &a.log;
   const diff::Log log = diff::read_log(a.log);
   for (const std::string& w : log.warnings) std::cerr << "kerf diff: warning: " << w << "\n";
   check_program(a, log);
@@ -63,6 +68,20 @@ ExitStatus run_diff(const DiffArgs& a) {
   std::cout << (a.json ? diff::diff_json(source, result, limit) : diff::diff_text(source, result, limit));
   if (!a.output.empty() && !a.json) std::cout << "  plot -> " << a.output << "\n";
   return limit && limit->exceeded ? ExitStatus::Failed : ExitStatus::Ok;
+}
+
+// run_diff under --max-memory, its errors as one message each.
+ExitStatus guarded_diff(const DiffArgs& a) {
+  if (!apply_memory_option(a.max_memory, "diff")) return ExitStatus::Failed;
+  const std::string* reading = &a.plan;
+  try {
+    return run_diff(a, reading);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kerf diff: " << out_of_memory(*reading) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "kerf diff: " << e.what() << "\n";
+  }
+  return ExitStatus::Failed;
 }
 
 }  // namespace
@@ -85,14 +104,8 @@ void add_diff_command(CLI::App& app, ExitStatus& status) {
                   "Distance within which the run covers the plan, mm")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->callback([args, &status] {
-    try {
-      status = run_diff(*args);
-    } catch (const std::exception& e) {
-      std::cerr << "kerf diff: " << e.what() << "\n";
-      status = ExitStatus::Failed;
-    }
-  });
+  add_memory_option(*cmd, args->max_memory);
+  cmd->callback([args, &status] { status = guarded_diff(*args); });
 }
 
 }  // namespace kerf::cli

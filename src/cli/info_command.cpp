@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/memory_option.hpp"
 #include "cli/read_options.hpp"
 #include "formats/readers.hpp"
 #include "geometry/ring.hpp"
@@ -16,6 +17,7 @@ namespace {
 struct InfoArgs {
   std::vector<std::string> files;
   bool json = false;
+  std::string max_memory;  // "" = the default (cli/memory_option.hpp)
   ReaderArgs reader;
 };
 
@@ -49,6 +51,34 @@ void print_text(const formats::Drawing& d) {
   for (const auto& w : d.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 
+ExitStatus run_info(const InfoArgs& args) {
+  if (!apply_memory_option(args.max_memory, "info")) return ExitStatus::Failed;
+  nlohmann::json files = nlohmann::json::array();
+  ExitStatus status = ExitStatus::Ok;
+  for (const std::string& f : args.files) {
+    try {
+      const formats::Drawing d = formats::read_drawing(f, to_read_options(args.reader));
+      if (args.json) {
+        nlohmann::json loops = nlohmann::json::array();
+        for (size_t i = 0; i < d.outline.loops.size(); ++i) loops.push_back(loop_json(d.outline.loops[i], i));
+        files.push_back({{"file", d.path}, {"format", d.format}, {"units", d.units},
+                         {"mm_per_unit", d.mm_per_unit}, {"loops", loops},
+                         {"parts", d.outline.parts.size()}, {"warnings", d.warnings}});
+      } else {
+        print_text(d);
+      }
+    } catch (const formats::InputError& e) {
+      std::cerr << "kerf info: " << e.what() << "\n";
+      status = ExitStatus::Failed;
+    } catch (const std::bad_alloc&) {
+      std::cerr << "kerf info: " << out_of_memory(f) << "\n";
+      status = ExitStatus::Failed;
+    }
+  }
+  if (args.json) std::cout << nlohmann::json{{"files", files}}.dump(2) << "\n";
+  return status;
+}
+
 }  // namespace
 
 void add_info_command(CLI::App& app, ExitStatus& status) {
@@ -57,29 +87,9 @@ void add_info_command(CLI::App& app, ExitStatus& status) {
   cmd->add_option("files", args->files, "Drawings: .dxf, .svg, or meshes (.stl .obj .ply .3mf ...)")
       ->required();
   cmd->add_flag("--json", args->json, "Print JSON (schema in docs/formats.md) instead of text");
+  add_memory_option(*cmd, args->max_memory);
   add_reader_options(*cmd, args->reader);
-  cmd->callback([args, &status] {
-    nlohmann::json files = nlohmann::json::array();
-    status = ExitStatus::Ok;
-    for (const std::string& f : args->files) {
-      try {
-        const formats::Drawing d = formats::read_drawing(f, to_read_options(args->reader));
-        if (args->json) {
-          nlohmann::json loops = nlohmann::json::array();
-          for (size_t i = 0; i < d.outline.loops.size(); ++i) loops.push_back(loop_json(d.outline.loops[i], i));
-          files.push_back({{"file", d.path}, {"format", d.format}, {"units", d.units},
-                           {"mm_per_unit", d.mm_per_unit}, {"loops", loops},
-                           {"parts", d.outline.parts.size()}, {"warnings", d.warnings}});
-        } else {
-          print_text(d);
-        }
-      } catch (const formats::InputError& e) {
-        std::cerr << "kerf info: " << e.what() << "\n";
-        status = ExitStatus::Failed;
-      }
-    }
-    if (args->json) std::cout << nlohmann::json{{"files", files}}.dump(2) << "\n";
-  });
+  cmd->callback([args, &status] { status = run_info(*args); });
 }
 
 }  // namespace kerf::cli

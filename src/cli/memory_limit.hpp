@@ -1,6 +1,7 @@
-// `kerf plan --max-memory SIZE`: caps the process's address space (setrlimit RLIMIT_AS), so a
-// drawing that slips past the readers' count limits (docs/formats.md, Limits) ends in
-// std::bad_alloc, reported as one error, instead of exhausting the machine.
+// What `--max-memory SIZE` (cli/memory_option.hpp, every command that reads user files) does:
+// caps the process's address space (setrlimit RLIMIT_AS), so an input that slips past the
+// readers' count limits (docs/formats.md, Limits) ends in std::bad_alloc, reported as one
+// error, instead of exhausting the machine.
 //
 // Use: parse_memory_size() on the option's text, then apply_memory_limit() once, before any
 // work starts. It does NOT count memory itself: the kernel does, in address space (which is

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "cli/memory_limit.hpp"
+#include "cli/memory_option.hpp"
 #include "cli/plan_summary.hpp"
 #include "cli/read_options.hpp"
 #include "formats/atomic_file.hpp"
@@ -73,7 +73,7 @@ Outcome plan_one(const std::string& input, const std::string& outdir, const pipe
   } catch (const formats::WriteError& e) {
     return {ExitStatus::Failed, std::string("error: ") + e.what()};
   } catch (const std::bad_alloc&) {
-    return {ExitStatus::Failed, "error: " + input + ": out of memory: planning it needs more than --max-memory allows"};
+    return {ExitStatus::Failed, "error: " + out_of_memory(input)};
   } catch (const std::exception& e) {  // geometry::GeometryError and the rest: the input names it
     return {ExitStatus::Failed, "error: " + input + ": " + e.what()};
   }
@@ -176,16 +176,7 @@ ExitStatus run_plan(const PlanArgs& args) {
     std::cerr << "kerf plan: " << clash << "\n";
     return ExitStatus::Usage;
   }
-  const auto max_memory =
-      args.max_memory.empty() ? std::optional<size_t>(default_memory_limit()) : parse_memory_size(args.max_memory);
-  if (!max_memory) {
-    std::cerr << "kerf plan: --max-memory: '" << args.max_memory << "' is not a size like 4G or 512M\n";
-    return ExitStatus::Usage;
-  }
-  if (!apply_memory_limit(*max_memory)) {
-    std::cerr << "kerf plan: --max-memory: the system refused the limit\n";
-    return ExitStatus::Failed;
-  }
+  if (!apply_memory_option(args.max_memory, "plan")) return ExitStatus::Failed;
   std::error_code ec;
   std::filesystem::create_directories(args.outdir, ec);
   if (ec) {
@@ -239,9 +230,7 @@ void add_plan_command(CLI::App& app, ExitStatus& status) {
   cmd->add_option("-j,--jobs", args->jobs, "Plan this many files in parallel")->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print only errors and incomplete plans");
-  cmd->add_option("--max-memory", args->max_memory,
-                  "Address-space limit: 4G, 512M, 0 for none (default: 3/4 of physical memory, " +
-                      describe_bytes(default_memory_limit()) + " here)");
+  add_memory_option(*cmd, args->max_memory);
   add_reader_options(*cmd, args->reader);
   cmd->callback([args, &status] { status = run_plan(*args); });
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/memory_option.hpp"
 #include "exporters/report.hpp"
 #include "formats/readers.hpp"
 
@@ -16,6 +17,7 @@ struct ReportArgs {
   std::vector<std::string> plans;
   std::string outdir;  // empty: beside each plan.json
   std::string formats = "svg,pdf,png";
+  std::string max_memory;  // "" = the default (cli/memory_option.hpp)
 };
 
 std::string stem_of(const std::string& plan_path) {
@@ -42,6 +44,50 @@ void loops_from_drawing(exporters::ReportInput& in, const std::string& plan_path
                                 (in.summary.kerf > 0.0 ? " (without the kerf offset)" : ""));
 }
 
+// One plan's report, written whole or not at all (exporters write under temporary names).
+ExitStatus report_one(const std::string& plan, const ReportArgs& args,
+                      const std::vector<exporters::ReportFormat>& formats) {
+  try {
+    exporters::ReportInput in = exporters::read_report_input(plan);
+    if (in.loops.empty()) loops_from_drawing(in, plan);
+    const std::filesystem::path dir =
+        args.outdir.empty() ? std::filesystem::path(plan).parent_path() : std::filesystem::path(args.outdir);
+    const std::string stem = (dir / stem_of(plan)).string();
+    exporters::write_reports(in, stem, formats);
+    std::cout << plan << " -> " << stem << ".{";
+    for (size_t i = 0; i < formats.size(); ++i) std::cout << (i ? "," : "") << exporters::extension(formats[i]);
+    std::cout << "}\n";
+    return ExitStatus::Ok;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kerf report: " << out_of_memory(plan) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "kerf report: " << e.what() << "\n";
+  }
+  return ExitStatus::Failed;
+}
+
+ExitStatus run_report(const ReportArgs& args) {
+  std::vector<exporters::ReportFormat> formats;
+  try {
+    formats = exporters::parse_report_formats(args.formats);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "kerf report: " << e.what() << "\n";
+    return ExitStatus::Usage;
+  }
+  if (!apply_memory_option(args.max_memory, "report")) return ExitStatus::Failed;
+  if (!args.outdir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.outdir, ec);
+    if (ec) {
+      std::cerr << "kerf report: cannot create " << args.outdir << ": " << ec.message() << "\n";
+      return ExitStatus::Failed;
+    }
+  }
+  ExitStatus worst = ExitStatus::Ok;
+  for (const std::string& plan : args.plans) worst = worse(worst, report_one(plan, args, formats));
+  return worst;
+}
+
 }  // namespace
 
 void add_report_command(CLI::App& app, ExitStatus& status) {
@@ -52,43 +98,8 @@ void add_report_command(CLI::App& app, ExitStatus& status) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->outdir, "Output folder (default: beside each plan)");
   cmd->add_option("--formats", args->formats, "Comma-separated: svg, pdf, png")->capture_default_str();
-  cmd->callback([args, &status] {
-    std::vector<exporters::ReportFormat> formats;
-    try {
-      formats = exporters::parse_report_formats(args->formats);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "kerf report: " << e.what() << "\n";
-      status = ExitStatus::Usage;
-      return;
-    }
-    if (!args->outdir.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(args->outdir, ec);
-      if (ec) {
-        std::cerr << "kerf report: cannot create " << args->outdir << ": " << ec.message() << "\n";
-        status = ExitStatus::Failed;
-        return;
-      }
-    }
-    ExitStatus worst = ExitStatus::Ok;
-    for (const std::string& plan : args->plans) {
-      try {
-        exporters::ReportInput in = exporters::read_report_input(plan);
-        if (in.loops.empty()) loops_from_drawing(in, plan);
-        const std::filesystem::path dir =
-            args->outdir.empty() ? std::filesystem::path(plan).parent_path() : std::filesystem::path(args->outdir);
-        const std::string stem = (dir / stem_of(plan)).string();
-        exporters::write_reports(in, stem, formats);
-        std::cout << plan << " -> " << stem << ".{";
-        for (size_t i = 0; i < formats.size(); ++i) std::cout << (i ? "," : "") << exporters::extension(formats[i]);
-        std::cout << "}\n";
-      } catch (const std::exception& e) {
-        std::cerr << "kerf report: " << e.what() << "\n";
-        worst = ExitStatus::Failed;
-      }
-    }
-    status = worst;
-  });
+  add_memory_option(*cmd, args->max_memory);
+  cmd->callback([args, &status] { status = run_report(*args); });
 }
 
 }  // namespace kerf::cli

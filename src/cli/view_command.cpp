@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/memory_option.hpp"
 #include "view/view.hpp"
 
 namespace kerf::cli {
@@ -15,6 +16,7 @@ struct ViewArgs {
   std::string plan;
   std::string run;     // empty: no run overlay
   std::string output;  // empty: S.html beside the plan
+  std::string max_memory;  // "" = the default (cli/memory_option.hpp)
 };
 
 std::string html_beside(const std::string& plan_path) {
@@ -22,6 +24,25 @@ std::string html_beside(const std::string& plan_path) {
   if (plan_path.size() > suffix.size() && plan_path.compare(plan_path.size() - suffix.size(), suffix.size(), suffix) == 0)
     return plan_path.substr(0, plan_path.size() - suffix.size()) + ".html";
   return std::filesystem::path(plan_path).replace_extension(".html").string();
+}
+
+ExitStatus run_view(const ViewArgs& args) {
+  if (!apply_memory_option(args.max_memory, "view")) return ExitStatus::Failed;
+  try {
+    const std::optional<std::string> run = args.run.empty() ? std::nullopt : std::optional<std::string>(args.run);
+    const view::ViewInput in = view::read_view_input(args.plan, run);
+    const std::string out = args.output.empty() ? html_beside(args.plan) : args.output;
+    view::write_view(in, out);
+    std::cout << args.plan << (run ? " + " + *run : std::string()) << " -> " << out << " (" << in.rows.size()
+              << " of " << in.trajectory_rows << " trajectory rows drawn)\n";
+    for (const std::string& w : in.warnings) std::cout << "  warning: " << w << "\n";
+    return ExitStatus::Ok;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kerf view: " << out_of_memory(args.plan) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "kerf view: " << e.what() << "\n";
+  }
+  return ExitStatus::Failed;
 }
 
 }  // namespace
@@ -34,21 +55,8 @@ void add_view_command(CLI::App& app, ExitStatus& status) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--run", args->run, "A kerf-run log or a kerf-sim truth log to overlay")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "The HTML file (default: S.html beside the plan)");
-  cmd->callback([args, &status] {
-    try {
-      const std::optional<std::string> run = args->run.empty() ? std::nullopt : std::optional<std::string>(args->run);
-      const view::ViewInput in = view::read_view_input(args->plan, run);
-      const std::string out = args->output.empty() ? html_beside(args->plan) : args->output;
-      view::write_view(in, out);
-      std::cout << args->plan << (run ? " + " + *run : std::string()) << " -> " << out << " (" << in.rows.size()
-                << " of " << in.trajectory_rows << " trajectory rows drawn)\n";
-      for (const std::string& w : in.warnings) std::cout << "  warning: " << w << "\n";
-      status = ExitStatus::Ok;
-    } catch (const std::exception& e) {
-      std::cerr << "kerf view: " << e.what() << "\n";
-      status = ExitStatus::Failed;
-    }
-  });
+  add_memory_option(*cmd, args->max_memory);
+  cmd->callback([args, &status] { status = run_view(*args); });
 }
 
 }  // namespace kerf::cli
