@@ -58,11 +58,14 @@ class DepthMemo {
  public:
   template <class Exact>
   double get(geometry::Point q, Exact&& exact) {
-    const uint64_t x = std::bit_cast<uint64_t>(q.x), y = std::bit_cast<uint64_t>(q.y);
-    Entry& e = slots_[((x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full)) >> (64 - kBits)];
-    if (e.used && e.x == x && e.y == y) return e.depth;
-    e = {x, y, exact(q), true};
+    Entry& e = slot(q);
+    if (!holds(e, q)) e = {std::bit_cast<uint64_t>(q.x), std::bit_cast<uint64_t>(q.y), exact(q), true};
     return e.depth;
+  }
+  // The stored depth at q, if any.
+  const double* find(geometry::Point q) {
+    const Entry& e = slot(q);
+    return holds(e, q) ? &e.depth : nullptr;
   }
 
  private:
@@ -71,6 +74,13 @@ class DepthMemo {
     double depth = 0.0;
     bool used = false;
   };
+  Entry& slot(geometry::Point q) {
+    const uint64_t x = std::bit_cast<uint64_t>(q.x), y = std::bit_cast<uint64_t>(q.y);
+    return slots_[((x * 0x9E3779B97F4A7C15ull) ^ (y * 0xC2B2AE3D27D4EB4Full)) >> (64 - kBits)];
+  }
+  static bool holds(const Entry& e, geometry::Point q) {
+    return e.used && e.x == std::bit_cast<uint64_t>(q.x) && e.y == std::bit_cast<uint64_t>(q.y);
+  }
   static constexpr int kBits = 12;
   std::array<Entry, size_t{1} << kBits> slots_{};
 };

@@ -65,6 +65,7 @@ double WasteMap::exact_depth(Point q) const {
 constexpr double kBoundMargin = 1e-6;
 
 bool WasteMap::beyond_tol(Point q) const {
+  if (const double* d = memo_->find(q)) return *d > tol_;  // known: no cell to fill
   const DepthGrid::Bound b =
       grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
   if (b.lo > tol_ + kBoundMargin) return true;
@@ -192,6 +193,11 @@ bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const 
     const Point q = probes[k].p;
     if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return geometry::distance(d.c, q) < d.r; }))
       continue;
+    if (const double* known = memo_->find(q)) {  // probed before (a path's ends): no cell to fill
+      if (*known > tol_) return false;
+      if (*known < 0) discs.push_back({q, -*known * kClearanceShrink});
+      continue;
+    }
     // Depth is 1-Lipschitz: a cell of the grid often decides the probe without a query.
     const DepthGrid::Bound b =
         grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
