@@ -1,7 +1,8 @@
-// winding_boundary's fast path for rings that do not meet (RingContacts::None: inexact
-// constructions, no intersection tests) against the exact arrangement: the same loops, in the
+// winding_boundary's path for rings that do not meet (RingContacts::None: nesting and
+// orientation alone, no arrangement) against the exact arrangement: the same loops, in the
 // same order, from the same first vertex. Rings on a half-unit grid, so that vertices share x
-// or y, edges are vertical and points are collinear.
+// or y, edges are vertical and points are collinear; groups side by side share columns and
+// rows, so the nesting sweep meets many edges at once.
 #include "geometry/cgal/winding.hpp"
 
 #include <gtest/gtest.h>
@@ -35,6 +36,16 @@ Polyline star(std::mt19937& rng, double cx, double cy, double r0, double r1) {
   return ring;
 }
 
+// A rectangle round (cx, cy), 10 by 20, with extra collinear points, from a random corner.
+Polyline box(std::mt19937& rng, double cx, double cy) {
+  std::uniform_int_distribution<int> coin(0, 1), shift(0, 7);
+  Polyline r{{cx - 5, cy - 10}, {cx, cy - 10}, {cx + 5, cy - 10}, {cx + 5, cy}, {cx + 5, cy + 10}, {cx - 5, cy + 10}, {cx - 5, cy}};
+  if (coin(rng)) r.erase(r.begin() + 1);
+  if (coin(rng)) std::reverse(r.begin(), r.end());
+  std::rotate(r.begin(), r.begin() + shift(rng) % static_cast<long>(r.size()), r.end());
+  return r;
+}
+
 // Groups of nested stars (each ring well inside the next), reversed or rotated at random.
 // An outer star of few points often cuts through the inner ones (long chords): such cases
 // break the promise and are left out.
@@ -43,6 +54,7 @@ std::vector<Polyline> nested_stars(std::mt19937& rng) {
   std::vector<Polyline> rings;
   for (int g = groups(rng); g > 0; --g) {
     const double cx = 100.0 * g, cy = 100.0 * cell(rng);  // groups apart, rows often shared
+    if (coin(rng)) rings.push_back(box(rng, cx + 50.0, cy));  // a neighbour in the same column
     for (int d = depth(rng); d > 0; --d) {
       Polyline r = star(rng, cx, cy, 14.0 * d - 6.0, 14.0 * d);
       if (coin(rng)) std::reverse(r.begin(), r.end());
@@ -55,10 +67,10 @@ std::vector<Polyline> nested_stars(std::mt19937& rng) {
 
 }  // namespace
 
-TEST(WindingBoundary, FastPathForRingsThatDoNotMeetIsTheExactOne) {
+TEST(WindingBoundary, NestingForRingsThatDoNotMeetGivesTheArrangementsLoops) {
   std::mt19937 rng(7);
   int checked = 0;
-  for (int k = 0; k < 1500; ++k) {
+  for (int k = 0; k < 3000; ++k) {
     const std::vector<Polyline> rings = nested_stars(rng);
     if (std::any_of(rings.begin(), rings.end(), [](const Polyline& r) { return r.size() < 3; })) continue;
     if (!find_contacts(rings).none()) continue;  // the promise must hold
@@ -74,7 +86,7 @@ TEST(WindingBoundary, FastPathForRingsThatDoNotMeetIsTheExactOne) {
     }
     ++checked;
   }
-  EXPECT_GT(checked, 400);  // 600 with this seed: enough cases keep their promise
+  EXPECT_GT(checked, 800);  // enough cases keep their promise
 }
 
 TEST(WindingBoundary, ContactsKnowFlatTriangles) {

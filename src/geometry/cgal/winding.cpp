@@ -1,17 +1,16 @@
 // Region boundaries by winding number over an exact CGAL arrangement (winding.hpp).
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
-#include <CGAL/Arr_non_caching_segment_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <deque>
 #include <limits>
 #include <unordered_set>
 
 #include "geometry/cgal/winding.hpp"
+#include "geometry/cgal/winding_nested.hpp"
 
 namespace kerf::geometry::cgal {
 namespace {
@@ -36,28 +35,7 @@ struct Crossing {
   template <class Arr, class It>
   static void insert(Arr& arr, It first, It last) { CGAL::insert(arr, first, last); }
 };
-// Rings known to meet only where consecutive edges share a vertex: no point is constructed,
-// so exact predicates on the doubles suffice (CGAL's non-caching segment traits on Epick,
-// which use the kernel's predicates on the endpoints) and the sweep tests no intersections.
-struct Simple {
-  using Base = CGAL::Arr_non_caching_segment_traits_2<CGAL::Exact_predicates_inexact_constructions_kernel>;
-  using Traits = CGAL::Arr_curve_data_traits_2<Base, EdgeData, MergeData>;
-  using BaseInput = Base::X_monotone_curve_2;
-  using Input = Traits::X_monotone_curve_2;
-  template <class Arr, class It>
-  static void insert(Arr& arr, It first, It last) { CGAL::insert_non_intersecting_curves(arr, first, last); }
-};
-
 constexpr int kUnset = std::numeric_limits<int>::min();
-
-bool inside_by(WindingRule rule, int w) {
-  switch (rule) {
-    case WindingRule::Positive: return w >= 1;
-    case WindingRule::NonZero: return w != 0;
-    case WindingRule::EvenOdd: return w % 2 != 0;
-  }
-  return false;
-}
 
 // Winding numbers by a walk over faces from the unbounded one (winding 0). Crossing an edge
 // from its left face to its right face lowers the winding by the edges' signed count.
@@ -138,12 +116,21 @@ std::vector<WindingLoop> boundary(const std::vector<Polyline>& rings, WindingRul
 
 }  // namespace
 
+bool inside_by(WindingRule rule, int w) {
+  switch (rule) {
+    case WindingRule::Positive: return w >= 1;
+    case WindingRule::NonZero: return w != 0;
+    case WindingRule::EvenOdd: return w % 2 != 0;
+  }
+  return false;
+}
+
 std::vector<WindingLoop> positive_winding_boundary(const std::vector<Polyline>& rings) {
   return winding_boundary(rings, WindingRule::Positive);
 }
 
 std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule, RingContacts contacts) {
-  return contacts == RingContacts::None ? boundary<Simple>(rings, rule) : boundary<Crossing>(rings, rule);
+  return contacts == RingContacts::None ? nested_winding_boundary(rings, rule) : boundary<Crossing>(rings, rule);
 }
 
 }  // namespace kerf::geometry::cgal

@@ -1,5 +1,6 @@
 // The boundary of the region that a winding-number rule picks out of closed rings, through an
-// exact CGAL arrangement of the rings' edges. Plain types in and out, no CGAL headers.
+// exact CGAL arrangement of the rings' edges (or their nesting, when they do not meet).
+// Plain types in and out, no CGAL headers.
 // Not here: deciding which rings to pass (geometry/region.hpp does that for drawings,
 // geometry/offset.hpp for raw offset curves).
 #pragma once
@@ -26,8 +27,9 @@ enum class WindingRule {
 //
 // RingContacts::None is a promise that no two edges meet except consecutive edges of one ring
 // at the vertex they share (no crossing, touching, overlap or fold-back; cgal::find_contacts
-// finds none): the arrangement is then built without intersection tests or exact
-// constructions, with the same result, much faster. A broken promise gives a wrong region.
+// finds none): the region then follows from nesting and orientation alone, without an
+// arrangement (cgal/winding_nested.hpp), with the same loops in the same order from the same
+// first vertex, in O(n log n) with a small constant. A broken promise gives a wrong region.
 enum class RingContacts { Unknown, None };
 std::vector<WindingLoop> winding_boundary(const std::vector<Polyline>& rings, WindingRule rule,
                                           RingContacts contacts = RingContacts::Unknown);
