@@ -1,7 +1,6 @@
 #include "formats/mesh_import.hpp"
 
 #include <assimp/Importer.hpp>
-#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -67,18 +66,10 @@ struct Affine {
 
 // Node transforms are applied by Collector rather than by aiProcess_PreTransformVertices: in
 // double, without merging meshes (so messages can name them), and never touching orphan meshes.
-constexpr unsigned kImportFlags =
-    aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
-
-void configure(Assimp::Importer& importer) {
-  // Only positions matter; dropping the rest lets JoinIdenticalVertices weld STL's
-  // per-face-normal vertices.
-  importer.SetPropertyInteger(
-      AI_CONFIG_PP_RVC_FLAGS,
-      aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
-          aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-}
+// Collector also welds vertices by exact position, so assimp's JoinIdenticalVertices (a spatial
+// sort, most of the import's time on a binary STL) is left out; only positions are read, so
+// dropping the other components first saves nothing.
+constexpr unsigned kImportFlags = aiProcess_Triangulate;
 
 const aiScene& checked(const Assimp::Importer& importer, const aiScene* scene, const std::string& path) {
   if (scene == nullptr) {
@@ -148,8 +139,15 @@ class Collector {
     if (mesh == nullptr) return;
     const uint32_t part = static_cast<uint32_t>(soup_.mesh_names.size());
     soup_.mesh_names.push_back(name);
+    // Vertices no face uses are left out, in index order, as JoinIdenticalVertices did (the
+    // soup's numbering, and so the order sections are traced in, stays as it was).
+    std::vector<char> used(mesh->mNumVertices, 0);
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+      for (unsigned k = 0; k < mesh->mFaces[f].mNumIndices; ++k)
+        if (mesh->mFaces[f].mIndices[k] < mesh->mNumVertices) used[mesh->mFaces[f].mIndices[k]] = 1;
     std::vector<uint32_t> remap(mesh->mNumVertices);
     for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
+      if (!used[i]) continue;
       const aiVector3D& p = mesh->mVertices[i];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
         throw InputError(path_, name,
@@ -210,7 +208,6 @@ std::string format_number(double v) {
 Soup import_soup(const std::string& path, double scale) {
   check_mesh_file(path);
   Assimp::Importer importer;
-  configure(importer);
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, kImportFlags);
@@ -226,7 +223,6 @@ Soup import_soup_from_memory(const std::string& bytes, const std::string& hint, 
   const std::string name = "<memory>." + hint;
   check_mesh_bytes(name, bytes, hint);
   Assimp::Importer importer;
-  configure(importer);
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
