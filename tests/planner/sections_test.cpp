@@ -133,8 +133,7 @@ struct Runs {
   std::vector<double> starts;
 };
 
-Runs runs_of(const geometry::Outline& o, const planner::PlannerConfig& cfg) {
-  const planner::WasteMap waste(o, cfg.waste_tol);
+Runs runs_of(const geometry::Outline& o, const planner::WasteMap& waste, const planner::PlannerConfig& cfg) {
   const planner::Curve curve(o.loops[0].points, cfg.waste_tol, 0.5 * cfg.coverage_tol, cfg.corner_angle);
   const planner::LoopSections secs = planner::make_sections(curve, waste, cfg, false);
   Runs r;
@@ -150,12 +149,15 @@ Runs runs_of(const geometry::Outline& o, const planner::PlannerConfig& cfg) {
 TEST(Sections, DenseRoundedDrawingClassifiesAsTheSparseOne) {
   // 10^4 vertices, and 10^5 rounded to 1 um: edges of 33 um whose directions the rounding
   // tilts by up to 3 % (as 10^6 vertices of 3 um written to 0.1 um).
+  const geometry::Outline sparse_blob = rounded_blob(10000, 1e-9), dense_blob = rounded_blob(100000, 1e-3);
+  const double tol = planner::PlannerConfig{}.waste_tol;
+  const planner::WasteMap sparse_waste(sparse_blob, tol), dense_waste(dense_blob, tol);
   for (double rmin : {127.0, 40.0}) {
     SCOPED_TRACE(rmin);
     planner::PlannerConfig cfg;
     cfg.rmin = rmin;
-    const Runs sparse = runs_of(rounded_blob(10000, 1e-9), cfg);
-    const Runs dense = runs_of(rounded_blob(100000, 1e-3), cfg);
+    const Runs sparse = runs_of(sparse_blob, sparse_waste, cfg);
+    const Runs dense = runs_of(dense_blob, dense_waste, cfg);
     EXPECT_EQ(dense.types, sparse.types);
     ASSERT_EQ(dense.starts.size(), sparse.starts.size());
     for (size_t i = 0; i < dense.starts.size(); ++i)
