@@ -1,5 +1,6 @@
 // Reads kerf-run run logs and kerf-sim truth logs (docs/executor.md), line by line so a
 // 14-hour log is never held as text, with one error per problem (file, line, reason).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -91,8 +92,11 @@ class LineSource {
   static constexpr size_t kBlock = size_t{1} << 20;  // 1 MiB reads
 
   bool refill() {
-    buffer_.resize(kBlock);
-    in_.read(buffer_.data(), static_cast<std::streamsize>(kBlock));
+    // No bigger than the file (of unknown size, a pipe: the whole block): zero-filling 1 MiB
+    // per log cost short logs (the fuzzer's) twenty times their reading.
+    const size_t block = size_ == 0 ? kBlock : std::min(size_, kBlock);
+    buffer_.resize(block);
+    in_.read(buffer_.data(), static_cast<std::streamsize>(block));
     end_ = static_cast<size_t>(in_.gcount());
     return end_ > 0;
   }

@@ -1,21 +1,40 @@
-// libFuzzer target: assimp from memory, with every format hint assimp knows, then kerf's soup
-// collection. An input "stl\n<bytes>" uses that hint (the seed corpus is made so); otherwise
-// the first byte picks one. This runs assimp in-process, so its crashes are
-// findings here even though kerf itself reads meshes in a child process (isolated_call.hpp):
-// each one found is a regression test that the child keeps kerf alive (tests/bad/mesh/).
+// libFuzzer target: a mesh read the way kerf reads one (import_soup_isolated): kerf's header
+// check here, then assimp and kerf's soup collection in a child process under limits, the
+// soup or error sent back in kerf's wire format and decoded here. An input "stl\n<bytes>"
+// uses that format hint (the seed corpus is made so); otherwise the first byte picks one of
+// every format assimp lists (kerf hands every extension but .dxf and .svg to assimp).
+//
+// assimp's crashes, aborts and hangs end the child, as they do in kerf, so this runs in one
+// process without libFuzzer's fork mode. One child reads many inputs (reader_child.hpp: a
+// process per input costs ten times the reading); its coverage is merged back
+// (child_coverage.hpp). A child that dies in kerf's code, or throws anything but InputError,
+// is a crash here (child_report.hpp); one that dies in assimp's is counted, and the counts
+// are printed at exit ("fuzz_mesh: ...", which scripts/fuzz reports).
 #include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formats/input_error.hpp"
+#include "formats/isolated_call.hpp"
 #include "formats/mesh_import.hpp"
+#include "formats/mesh_precheck.hpp"
+#include "tests/fuzz/child_coverage.hpp"
+#include "tests/fuzz/child_report.hpp"
+#include "tests/fuzz/reader_child.hpp"
 
 namespace {
+
+namespace mesh = kerf::formats::mesh;
+using kerf::formats::ChildStatus;
+using kerf::fuzz::Owner;
 
 std::vector<std::string> hints() {
   aiString list;
@@ -27,23 +46,108 @@ std::vector<std::string> hints() {
   return out;
 }
 
+// The format hint and the file's bytes of a fuzz input.
+std::pair<std::string, std::string> split(const std::string& input) {
+  static const std::vector<std::string> kHints = hints();
+  constexpr size_t kLongestHint = 8;
+  const size_t newline = input.find('\n');
+  if (newline != std::string::npos && newline <= kLongestHint &&
+      std::find(kHints.begin(), kHints.end(), input.substr(0, newline)) != kHints.end())
+    return {input.substr(0, newline), input.substr(newline + 1)};
+  return {kHints[static_cast<unsigned char>(input[0]) % kHints.size()], input.substr(1)};
+}
+
+// Tighter than kerf's (10 s of CPU, 30 s of wall time): an input, with the child's stack
+// printed after the wall limit (half as long again), must end inside libFuzzer's 10 s
+// timeout (scripts/fuzz), even on a loaded machine. 3 s of CPU read a 64 KiB input (the
+// target's largest) many times over in this build.
+kerf::formats::ChildLimits child_limits() {
+  kerf::formats::ChildLimits limits;
+  limits.cpu_seconds = 3;
+  limits.wall_seconds = 5;
+  return limits;
+}
+
+// In the child: one input, its coverage first.
+std::string read_in_child(const std::string& input) {
+  kerf::fuzz::reset_counters();
+  const auto [hint, bytes] = split(input);
+  std::string result;
+  try {
+    result = mesh::encode(mesh::import_soup_from_memory(bytes, hint, 1.0));
+  } catch (const kerf::formats::InputError& e) {
+    result = mesh::encode_error(e.where(), e.reason());
+  }
+  return kerf::fuzz::counters_snapshot() + result;
+}
+
+// How the children that did not finish an input ended, printed at exit.
+struct Tally {
+  size_t inputs = 0, crashed = 0, aborted = 0, cpu = 0, memory = 0, wall = 0, report = 0, no_stack = 0;
+
+  void count(ChildStatus status, Owner owner) {
+    if (owner == Owner::Unknown && status != ChildStatus::OutOfMemory) ++no_stack;
+    switch (status) {
+      case ChildStatus::Crashed: ++crashed; break;
+      case ChildStatus::Aborted: ++aborted; break;
+      case ChildStatus::CpuLimit: ++cpu; break;
+      case ChildStatus::OutOfMemory: ++memory; break;
+      case ChildStatus::TimedOut: ++wall; break;
+      default: ++report;  // the sanitizers end a child with status 1 after their report
+    }
+  }
+};
+
+Tally tally;
+
+void print_tally() {
+  std::fprintf(stderr,
+               "fuzz_mesh: %zu inputs; the reading child died in assimp on %zu: %zu crashed, %zu aborted, "
+               "%zu at the CPU limit, %zu at the memory limit, %zu at the wall limit, %zu by a sanitizer "
+               "report (%zu of these left no stack)\n",
+               tally.inputs, tally.crashed + tally.aborted + tally.cpu + tally.memory + tally.wall + tally.report,
+               tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack);
+}
+
+[[noreturn]] void kerf_failed(const std::string& what, const std::string& report) {
+  std::fprintf(stderr, "%s\nfuzz_mesh: the reading child %s\n", report.c_str(), what.c_str());
+  __builtin_trap();
+}
+
+// The parent's side of import_soup_isolated.
+void read_isolated(const std::string& input) {
+  static const kerf::fuzz::ChildReports reports;
+  static kerf::fuzz::ReaderChild child(read_in_child, [] { reports.prepare_child(); }, child_limits());
+  const auto [hint, bytes] = split(input);
+  const std::string name = "<memory>." + hint;
+  kerf::formats::check_mesh_bytes(name, bytes, hint);
+  const kerf::formats::ChildResult r = child.run(input);
+  if (r.status == ChildStatus::Done) {
+    mesh::decode(name, kerf::fuzz::take_counters(r.output));
+    return;
+  }
+  const kerf::fuzz::ChildReport report = reports.take();
+  if (report.owner == Owner::Kerf) kerf_failed("died in kerf's code", report.text);
+  if (r.status == ChildStatus::Failed && report.owner == Owner::Unknown)
+    kerf_failed("failed: " + r.detail, report.text);  // an exception other than InputError
+  tally.count(r.status, report.owner);
+}
+
+// One small mesh read in this process first: assimp's symbols are bound and its static state
+// made here once, not again in every child.
+bool warm_up() {
+  mesh::import_soup_from_memory("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "obj", 1.0);
+  return std::atexit(print_tally) == 0;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::vector<std::string> kHints = hints();
-  constexpr size_t kLongestHint = 8;
-  if (size == 0 || kHints.empty()) return 0;
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  std::string hint = kHints[data[0] % kHints.size()];
-  size_t skip = 1;
-  const size_t newline = bytes.find('\n');
-  if (newline != std::string::npos && newline <= kLongestHint &&
-      std::find(kHints.begin(), kHints.end(), bytes.substr(0, newline)) != kHints.end()) {
-    hint = bytes.substr(0, newline);
-    skip = newline + 1;
-  }
+  static const bool kReady = warm_up();
+  if (size == 0 || !kReady) return 0;
+  ++tally.inputs;
   try {
-    kerf::formats::mesh::import_soup_from_memory(bytes.substr(skip), hint, 1.0);
+    read_isolated(std::string(reinterpret_cast<const char*>(data), size));
   } catch (const kerf::formats::InputError&) {
   }
   return 0;

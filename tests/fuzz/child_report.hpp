@@ -1,0 +1,44 @@
+// Whose code a fuzz target's child process (reader_child.hpp) died in: assimp's or
+// kerf's. The child's sanitizer reports and stacks go to files in a folder of the parent's;
+// the parent reads them after a death and names the owner by the same rule as
+// scripts/fuzz's owner() (docs/fuzzing.md, "Whose finding it is"): the first frame that is
+// code decides, in libassimp assimp's, with a source file in formats/, src/ or exporters/ of
+// this repository kerf's; the sanitizers', libFuzzer's, the C and C++ runtimes' and this
+// harness's own frames (tests/fuzz/) are passed over.
+//
+// Use: one ChildReports per process; prepare_child() first thing in the child; after the
+// child ended other than normally, take() in the parent.
+// It does NOT see a child killed by SIGKILL (the wall-clock limit): no stack, Owner::Unknown.
+#pragma once
+
+#include <string>
+
+namespace kerf::fuzz {
+
+enum class Owner { Unknown, Assimp, Kerf };
+
+struct ChildReport {
+  Owner owner = Owner::Unknown;
+  std::string text;  // every report the child left, for the log
+};
+
+class ChildReports {
+ public:
+  ChildReports();   // makes the folder (under $TMPDIR)
+  ~ChildReports();  // removes it
+  ChildReports(const ChildReports&) = delete;
+  ChildReports& operator=(const ChildReports&) = delete;
+
+  // In the child: reports into the folder; libFuzzer's crash handling off (it would save the
+  // input as the parent's crash and print its own lines); SIGABRT, SIGXCPU, SIGILL, SIGFPE and
+  // SIGTRAP print the stack, then end the child as they would have.
+  void prepare_child() const;
+
+  // In the parent: reads and removes the reports the last child left.
+  ChildReport take() const;
+
+ private:
+  std::string dir_;
+};
+
+}  // namespace kerf::fuzz
