@@ -81,7 +81,7 @@ class DepthMemo {
   static bool holds(const Entry& e, geometry::Point q) {
     return e.used && e.x == std::bit_cast<uint64_t>(q.x) && e.y == std::bit_cast<uint64_t>(q.y);
   }
-  static constexpr int kBits = 12;
+  static constexpr int kBits = tuning::kDepthMemoBits;
   std::array<Entry, size_t{1} << kBits> slots_{};
 };
 

@@ -146,8 +146,12 @@ inline constexpr double kRemedyFanStep = 3.14159265358979323846 / 18.0;
 // A probe is decided by the first level whose cell centre's depth, plus or minus the
 // distance to it, leaves out the threshold; else it gets an exact nearest-edge query.
 // Speed only: every answer is the exact one, whatever the sizes.
-// Pinned by: WasteMap.GridBoundsAgreeWithExactDepth (bounds hold), and the byte-identical
-// plans of docs/performance.md (bench drawings, samples).
+// Pinned by: WasteMap.GridBoundsHoldTheExactDepth (bounds hold, most probes decided), and
+// the byte-identical plans of docs/performance.md (bench drawings, samples).
 inline constexpr double kDepthCellsMm[] = {16.0, 4.0, 1.0};
+// Depth memo (depth_grid.hpp): 2^this many exact depths kept by point, enough for the ends
+// of a link's candidates and a remedy's start. Speed only: a stored value is the exact one.
+// Pinned by: WasteMap.ProbesAnswerAsOneQueryPerPoint, the byte-identical plans as above.
+inline constexpr int kDepthMemoBits = 12;
 
 }  // namespace kerf::planner::tuning
