@@ -60,9 +60,13 @@ std::vector<size_t> components(size_t n, const cgal::Contacts& c, const std::vec
 // the points `pullback` along its two edges, so the touching sides part. The chord's ends lie
 // on the loop's own edges: nothing new can cross, and the area lost is ~pullback^2 / 2.
 void separate_pinches(std::vector<SourceLoop>& loops, double pullback) {
-  std::map<std::pair<double, double>, int> seen;
-  for (const SourceLoop& l : loops)
-    for (Point p : l.points) ++seen[{p.x, p.y}];
+  auto xy_less = [](Point a, Point b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  std::vector<Point> all, twice;  // every vertex, sorted; those visited more than once
+  for (const SourceLoop& l : loops) all.insert(all.end(), l.points.begin(), l.points.end());
+  std::sort(all.begin(), all.end(), xy_less);
+  for (size_t i = 1; i < all.size(); ++i)
+    if (!xy_less(all[i - 1], all[i]) && (twice.empty() || xy_less(twice.back(), all[i]))) twice.push_back(all[i]);
+  if (twice.empty()) return;
   for (SourceLoop& l : loops) {
     const Polyline& r = l.points;
     const size_t n = r.size();
@@ -70,7 +74,7 @@ void separate_pinches(std::vector<SourceLoop>& loops, double pullback) {
     out.reserve(n);
     for (size_t i = 0; i < n; ++i) {
       const Point v = r[i];
-      if (seen[{v.x, v.y}] < 2) {
+      if (!std::binary_search(twice.begin(), twice.end(), v, xy_less)) {
         out.push_back(v);
         continue;
       }
@@ -101,7 +105,7 @@ std::vector<SourceLoop> unite(const std::vector<const SourceLoop*>& parts) {
 // The region of every filled element (by its own rule) and of the line art, united. With
 // `known` None, no loops meet: nor do the loops of each element's region, which are some of
 // them, whole.
-std::vector<SourceLoop> filled_region(const std::vector<SourceLoop>& loops, cgal::RingContacts known) {
+std::vector<SourceLoop> filled_region(std::vector<SourceLoop> loops, cgal::RingContacts known) {
   std::map<int, std::vector<size_t>> groups;  // element -> its loops; line art under -1
   for (size_t i = 0; i < loops.size(); ++i)
     groups[loops[i].fill == Fill::Outline ? -1 : loops[i].group].push_back(i);
@@ -109,7 +113,7 @@ std::vector<SourceLoop> filled_region(const std::vector<SourceLoop>& loops, cgal
   std::vector<std::string> names;
   for (const auto& [group, members] : groups) {
     std::vector<Polyline> own;
-    for (size_t i : members) own.push_back(loops[i].points);
+    for (size_t i : members) own.push_back(std::move(loops[i].points));
     const Fill fill = loops[members.front()].fill;
     const WindingRule rule = fill == Fill::Outline ? WindingRule::EvenOdd : rule_of(fill);
     for (cgal::WindingLoop& w : cgal::winding_boundary(own, rule, known)) {
@@ -220,15 +224,18 @@ Resolution resolve_loops(std::vector<SourceLoop> loops, LoopMode mode, const Tol
   }
   const size_t before = loops.size();
   const size_t merged = unite_crossing_line_art(loops, contacts);
-  if (filled) loops = filled_region(loops, contacts.none() ? cgal::RingContacts::None : cgal::RingContacts::Unknown);
+  if (filled) loops = filled_region(std::move(loops), contacts.none() ? cgal::RingContacts::None : cgal::RingContacts::Unknown);
   if (touching) {
     res.warnings.push_back("merged " + std::to_string(touching && merged == 0 ? before : merged) +
                            " loops that cross or touch (first near " + at_text(first_contact(contacts)) +
                            ") into the filled region: " + std::to_string(loops.size()) + " loops in all");
   }
-  // Exact crossing points rounded to double can land on a neighbour.
-  for (SourceLoop& l : loops) remove_duplicate_points(l.points, eps);
-  separate_pinches(loops, kPinchPullback * tol.join);
+  // Exact crossing points rounded to double can land on a neighbour, and the region can touch
+  // itself. Not without contacts: its loops are some of these, whole, and meet nowhere.
+  if (!contacts.none()) {
+    for (SourceLoop& l : loops) remove_duplicate_points(l.points, eps);
+    separate_pinches(loops, kPinchPullback * tol.join);
+  }
   res.loops = std::move(loops);
   return res;
 }
