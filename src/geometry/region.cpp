@@ -166,11 +166,14 @@ Point first_contact(const cgal::Contacts& c) {
   return {};
 }
 
-std::vector<Polyline> rings_of(const std::vector<SourceLoop>& loops) {
+// find_contacts on the loops' points, lent to it and given back rather than copied.
+cgal::Contacts contacts_of(std::vector<SourceLoop>& loops) {
   std::vector<Polyline> rings;
   rings.reserve(loops.size());
-  for (const SourceLoop& l : loops) rings.push_back(l.points);
-  return rings;
+  for (SourceLoop& l : loops) rings.push_back(std::move(l.points));
+  cgal::Contacts c = cgal::find_contacts(rings);
+  for (size_t i = 0; i < loops.size(); ++i) loops[i].points = std::move(rings[i]);
+  return c;
 }
 
 }  // namespace
@@ -199,7 +202,7 @@ Resolution resolve_loops(std::vector<SourceLoop> loops, LoopMode mode, const Tol
     res.loops = std::move(loops);
     return res;
   }
-  cgal::Contacts contacts = cgal::find_contacts(rings_of(loops));
+  cgal::Contacts contacts = contacts_of(loops);
   bool snapped = false;
   for (size_t i = 0; i < loops.size(); ++i) {
     if (!contacts.self[i]) continue;
@@ -210,7 +213,7 @@ Resolution resolve_loops(std::vector<SourceLoop> loops, LoopMode mode, const Tol
     loops[i].points = std::move(fixed);
     snapped = true;
   }
-  if (snapped) contacts = cgal::find_contacts(rings_of(loops));
+  if (snapped) contacts = contacts_of(loops);
 
   const bool filled = std::any_of(loops.begin(), loops.end(),
                                   [](const SourceLoop& l) { return l.fill != Fill::Outline; });

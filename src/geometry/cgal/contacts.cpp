@@ -52,6 +52,9 @@ Contacts find_contacts(const std::vector<Polyline>& rings) {
   out.self.assign(rings.size(), false);
   out.self_at.assign(rings.size(), Point{});
   std::vector<Box> boxes;
+  size_t edges = 0;
+  for (const Polyline& r : rings) edges += r.size();
+  boxes.reserve(edges);
   for (size_t r = 0; r < rings.size(); ++r) {
     const size_t n = rings[r].size();
     if (n == 3 && CGAL::collinear(at(rings[r], 0), at(rings[r], 1), at(rings[r], 2))) out.flat_triangle = true;
