@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -35,6 +36,41 @@ uint64_t bits(double f) {
   std::memcpy(&u, &f, sizeof u);
   return u;
 }
+
+// Vertex ids by exact position, for welding: open addressing over the soup's own vertices (a
+// slot holds an id, the key is that vertex's bits), at most half full. A node-based map was
+// about a tenth of a binary STL's import.
+class PositionIds {
+ public:
+  // The id of w's position; w is added to `vertices` if the position is new.
+  uint32_t id(const Vertex& w, std::vector<Vertex>& vertices) {
+    if (2 * (vertices.size() + 1) > slots_.size()) rehash(vertices, std::max<size_t>(kMinSlots, 2 * slots_.size()));
+    const PositionKey key = key_of(w);
+    for (size_t h = PositionHash{}(key) & mask();; h = (h + 1) & mask()) {
+      if (slots_[h] == kEmpty) {
+        slots_[h] = static_cast<uint32_t>(vertices.size());
+        vertices.push_back(w);
+        return slots_[h];
+      }
+      if (key_of(vertices[slots_[h]]) == key) return slots_[h];
+    }
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = std::numeric_limits<uint32_t>::max();
+  static constexpr size_t kMinSlots = 1024;  // a power of two
+  static PositionKey key_of(const Vertex& v) { return {bits(v.x), bits(v.y), bits(v.z)}; }
+  size_t mask() const { return slots_.size() - 1; }
+  void rehash(const std::vector<Vertex>& vertices, size_t slots) {
+    slots_.assign(slots, kEmpty);
+    for (uint32_t i = 0; i < vertices.size(); ++i) {
+      size_t h = PositionHash{}(key_of(vertices[i])) & mask();
+      while (slots_[h] != kEmpty) h = (h + 1) & mask();
+      slots_[h] = i;
+    }
+  }
+  std::vector<uint32_t> slots_;
+};
 
 // Affine map, rows of [R | t], in double so placing a mesh adds no float rounding.
 struct Affine {
@@ -156,10 +192,7 @@ class Collector {
       const Vertex w = where.apply(p);
       if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z))
         throw InputError(path_, name, "its placement (node transform) is not finite");
-      const PositionKey key{bits(w.x), bits(w.y), bits(w.z)};
-      auto [it, fresh] = ids_.try_emplace(key, static_cast<uint32_t>(soup_.vertices.size()));
-      if (fresh) soup_.vertices.push_back(w);
-      remap[i] = it->second;
+      remap[i] = ids_.id(w, soup_.vertices);
     }
     uint32_t triangle_index = 0;
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -191,7 +224,7 @@ class Collector {
   Affine scale_;
   std::vector<unsigned> uses_;
   std::unordered_map<unsigned, unsigned> instance_;
-  std::unordered_map<PositionKey, uint32_t, PositionHash> ids_;
+  PositionIds ids_;
   size_t placed_ = 0;
   Soup soup_;
 };

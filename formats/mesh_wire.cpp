@@ -72,6 +72,10 @@ class Reader {
 
 std::string encode(const Soup& soup) {
   std::string out(1, kTagSoup);
+  size_t names = 0;
+  for (const std::string& name : soup.mesh_names) names += sizeof(uint64_t) + name.size();
+  out.reserve(1 + 6 * sizeof(uint64_t) + soup.vertices.size() * sizeof(Vertex) +
+              soup.triangles.size() * sizeof(Triangle) + names);
   put_vector(out, soup.vertices);
   put_vector(out, soup.triangles);
   put(out, static_cast<uint64_t>(soup.mesh_names.size()));
