@@ -18,7 +18,7 @@ namespace {
 // squeeze never lengthens anything, so chords stay within local_tol. (geometry::flatten_ellipse
 // sizes its steps for the tightest radius b^2/a, which lets the chord error at the ends of the
 // major axis grow to tol * (a/b)^2.)
-Polyline flatten_elliptical_arc(const Segment& s, double local_tol, geometry::PointBudget& budget) {
+Polyline flatten_elliptical_arc(const Curve& s, double local_tol, geometry::PointBudget& budget) {
   const double r = std::max(s.rx, s.ry);
   const double c = std::cos(s.phi), sn = std::sin(s.phi);
   const double kx = s.rx / r, ky = s.ry / r;
@@ -28,32 +28,37 @@ Polyline flatten_elliptical_arc(const Segment& s, double local_tol, geometry::Po
   return part;
 }
 
+Polyline flatten_curve(Point from, const Curve& c, Point end, double local_tol,
+                       geometry::PointBudget& budget) {
+  switch (c.kind) {
+    case Curve::Quad: return geometry::flatten_quadratic(from, c.p1, end, local_tol, budget);
+    case Curve::Cubic: return geometry::flatten_cubic(from, c.p1, c.p2, end, local_tol, budget);
+    case Curve::Arc: break;
+  }
+  return flatten_elliptical_arc(c, local_tol, budget);
+}
+
 // The subpath as a polyline in the element's user space, each command ending exactly where the
-// next starts; every point counted against the file's budget before it is stored.
+// next starts; every point counted against the file's budget before it is stored (the lines
+// between two curves at once: the same total, the same error).
 Polyline flatten_subpath(const Subpath& sp, double local_tol, geometry::PointBudget& budget) {
   budget.take(1);
-  Polyline local{sp.start};
-  for (const Segment& s : sp.segments) {
-    const Point from = local.back();
-    Polyline part;
-    switch (s.kind) {
-      case Segment::Line:
-        budget.take(1);
-        local.push_back(s.end);
-        continue;
-      case Segment::Quad:
-        part = geometry::flatten_quadratic(from, s.p1, s.end, local_tol, budget);
-        break;
-      case Segment::Cubic:
-        part = geometry::flatten_cubic(from, s.p1, s.p2, s.end, local_tol, budget);
-        break;
-      case Segment::Arc:
-        part = flatten_elliptical_arc(s, local_tol, budget);
-        break;
-    }
-    part.back() = s.end;  // exactly where the next command starts
+  Polyline local;
+  local.reserve(sp.ends.size() + 1);
+  local.push_back(sp.start);
+  size_t done = 0;  // commands in `local`
+  for (const Subpath::CurveAt& at : sp.curves) {
+    budget.take(static_cast<double>(at.command - done));
+    local.insert(local.end(), sp.ends.begin() + static_cast<std::ptrdiff_t>(done),
+                 sp.ends.begin() + static_cast<std::ptrdiff_t>(at.command));
+    const Point end = sp.ends[at.command];
+    Polyline part = flatten_curve(local.back(), at.curve, end, local_tol, budget);
+    part.back() = end;  // exactly where the next command starts
     local.insert(local.end(), part.begin() + 1, part.end());
+    done = at.command + 1;
   }
+  budget.take(static_cast<double>(sp.ends.size() - done));
+  local.insert(local.end(), sp.ends.begin() + static_cast<std::ptrdiff_t>(done), sp.ends.end());
   return local;
 }
 
@@ -88,36 +93,34 @@ void Node::emit() {
     ++index;
     const std::string origin =
         subpaths_.size() > 1 ? where + ", subpath " + std::to_string(index) : where;
-    Polyline local;
+    Polyline points;
     try {
-      local = flatten_subpath(sp, local_tol, shared_->points);
+      points = flatten_subpath(sp, local_tol, shared_->points);
     } catch (const geometry::PointLimitError& e) {
       throw InputError(shared_->file, origin, e.what());
     }
-    Polyline mm = map_to_mm(local, to_mm);
-    hand_over(sp, local, std::move(mm), origin, style);
+    const Point local_front = points.front(), local_back = points.back();
+    map_to_mm(points, to_mm);
+    hand_over(sp, local_front, local_back, std::move(points), origin, style);
   }
 }
 
-// The polyline in mm; a point beyond tol.max_coordinate is an error.
-Polyline Node::map_to_mm(const Polyline& local, const Affine& to_mm) const {
+// The polyline mapped to mm in place; a point beyond tol.max_coordinate is an error.
+void Node::map_to_mm(Polyline& points, const Affine& to_mm) const {
   const geometry::Tolerances& tol = shared_->options->tol;
-  Polyline mm;
-  mm.reserve(local.size());
-  for (Point p : local) {
+  for (Point& p : points) {
     const Point q = to_mm.apply(p);
     if (!geometry::is_finite(q) || std::abs(q.x) > tol.max_coordinate ||
         std::abs(q.y) > tol.max_coordinate)
       throw error("coordinate " + fmt(p) + " is absurdly large: it maps beyond " +
                   fmt(tol.max_coordinate) + " mm");
-    mm.push_back(q);
+    p = q;
   }
-  return mm;
 }
 
 // One flattened subpath to Shared::pieces: skipped when it draws nothing, closed when it ends
 // within tol.join of its start or is filled, an open chain or an error otherwise.
-void Node::hand_over(const Subpath& sp, const Polyline& local, Polyline mm,
+void Node::hand_over(const Subpath& sp, Point local_front, Point local_back, Polyline mm,
                      const std::string& origin, const Style& style) {
   const geometry::Tolerances& tol = shared_->options->tol;
   const bool draws = std::any_of(mm.begin(), mm.end(), [&](Point q) {
@@ -136,8 +139,8 @@ void Node::hand_over(const Subpath& sp, const Polyline& local, Polyline mm,
   if (!sp.closed && gap > tol.join && !style.filled) {
     throw InputError(shared_->file, origin,
                      "open subpath: its ends " + fmt(mm.front()) + " and " + fmt(mm.back()) +
-                         " mm (user units " + fmt(ctm_.apply(local.front())) + " and " +
-                         fmt(ctm_.apply(local.back())) + ") are " + fmt(gap) +
+                         " mm (user units " + fmt(ctm_.apply(local_front)) + " and " +
+                         fmt(ctm_.apply(local_back)) + ") are " + fmt(gap) +
                          " mm apart, more than the join tolerance " + fmt(tol.join) +
                          " mm; close it with Z");
   }

@@ -51,34 +51,29 @@ void Node::transform_matrix(const boost::array<double, 6>& m) {
 
 void Node::path_move_to(double x, double y, svgpp::tag::coordinate::absolute) {
   const Point p = checked(x, y);
-  subpaths_.push_back({p, {}, false});
+  subpaths_.push_back({p, {}, {}, false});
   current_ = p;
 }
 
 void Node::path_line_to(double x, double y, svgpp::tag::coordinate::absolute) {
-  Segment s;
-  s.kind = Segment::Line;
-  s.end = checked(x, y);
-  add(s);
+  add(checked(x, y));
 }
 
 void Node::path_quadratic_bezier_to(double x1, double y1, double x, double y,
                                     svgpp::tag::coordinate::absolute) {
-  Segment s;
-  s.kind = Segment::Quad;
-  s.p1 = checked(x1, y1);
-  s.end = checked(x, y);
-  add(s);
+  Curve c;
+  c.kind = Curve::Quad;
+  c.p1 = checked(x1, y1);
+  add(checked(x, y), &c);
 }
 
 void Node::path_cubic_bezier_to(double x1, double y1, double x2, double y2, double x, double y,
                                 svgpp::tag::coordinate::absolute) {
-  Segment s;
-  s.kind = Segment::Cubic;
-  s.p1 = checked(x1, y1);
-  s.p2 = checked(x2, y2);
-  s.end = checked(x, y);
-  add(s);
+  Curve c;
+  c.kind = Curve::Cubic;
+  c.p1 = checked(x1, y1);
+  c.p2 = checked(x2, y2);
+  add(checked(x, y), &c);
 }
 
 void Node::path_elliptical_arc_to(double rx, double ry, double x_axis_rotation, bool large_arc,
@@ -91,11 +86,8 @@ void Node::path_elliptical_arc_to(double rx, double ry, double x_axis_rotation, 
   const Point from = current_;
   // SVG F.6.2: coincident ends draw nothing, a zero radius draws a straight line.
   if (from == end) return;
-  Segment s;
-  s.end = end;
   if (rx == 0 || ry == 0) {
-    s.kind = Segment::Line;
-    add(s);
+    add(end);
     return;
   }
   const double phi = x_axis_rotation * std::numbers::pi / 180.0;
@@ -105,15 +97,16 @@ void Node::path_elliptical_arc_to(double rx, double ry, double x_axis_rotation, 
   double d = t2 - t1;
   if (sweep && d < 0) d += 2 * std::numbers::pi;
   if (!sweep && d > 0) d -= 2 * std::numbers::pi;
-  s.kind = Segment::Arc;
-  s.centre = {cx, cy};
-  s.rx = rx;
-  s.ry = ry;
-  s.phi = phi;
-  s.theta = t1;
-  s.sweep = d;
-  if (!geometry::is_finite(s.centre) || !std::isfinite(d)) throw error("arc cannot be drawn");
-  add(s);
+  Curve c;
+  c.kind = Curve::Arc;
+  c.centre = {cx, cy};
+  c.rx = rx;
+  c.ry = ry;
+  c.phi = phi;
+  c.theta = t1;
+  c.sweep = d;
+  if (!geometry::is_finite(c.centre) || !std::isfinite(d)) throw error("arc cannot be drawn");
+  add(end, &c);
 }
 
 void Node::path_close_subpath() {
@@ -128,12 +121,14 @@ Point Node::checked(double x, double y) const {
   return {x, y};
 }
 
-void Node::add(Segment s) {
+void Node::add(Point end, const Curve* curve) {
   // A drawing command right after Z (or with no M, which svg++ rejects) starts a new
   // subpath at the current point.
-  if (subpaths_.empty() || subpaths_.back().closed) subpaths_.push_back({current_, {}, false});
-  subpaths_.back().segments.push_back(s);
-  current_ = s.end;
+  if (subpaths_.empty() || subpaths_.back().closed) subpaths_.push_back({current_, {}, {}, false});
+  Subpath& sp = subpaths_.back();
+  if (curve) sp.curves.push_back({sp.ends.size(), *curve});
+  sp.ends.push_back(end);
+  current_ = end;
 }
 
 // --- element end ---------------------------------------------------------------------------

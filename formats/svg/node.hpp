@@ -73,18 +73,26 @@ struct Shared {
   }
 };
 
-// One subpath in the element's own coordinates, as absolute commands.
-struct Segment {
-  enum Kind { Line, Quad, Cubic, Arc } kind = Line;
-  Point p1, p2, end;
+// A curve command of a subpath, in the element's own coordinates (absolute). Lines have none:
+// a line is its end point alone.
+struct Curve {
+  enum Kind { Quad, Cubic, Arc } kind = Quad;
+  Point p1, p2;
   // Arcs in centre form (after svg++ corrected out-of-range radii).
   Point centre;
   double rx = 0, ry = 0, phi = 0, theta = 0, sweep = 0;
 };
 
+// One subpath as absolute commands: where each ends, and the curves among them. A `d` of 10^6
+// lines is 16 MB of ends, not 10^6 curve-sized records (112 MB, grown and copied).
 struct Subpath {
   Point start;
-  std::vector<Segment> segments;
+  std::vector<Point> ends;  // the end of each command, in order
+  struct CurveAt {
+    size_t command;  // index in `ends`
+    Curve curve;
+  };
+  std::vector<CurveAt> curves;  // in command order
   bool closed = false;
 };
 
@@ -179,7 +187,8 @@ class Node {
 
   Point checked(double x, double y) const;
 
-  void add(Segment s);
+  // A command ending at `end`, with its curve if it is not a line.
+  void add(Point end, const Curve* curve = nullptr);
 
   // How an element's subpaths become pieces (emit.cpp).
   struct Style {
@@ -188,9 +197,9 @@ class Node {
     int group = -1;  // the filled element's loop group
   };
   void emit();
-  Polyline map_to_mm(const Polyline& local, const Affine& to_mm) const;
-  void hand_over(const Subpath& sp, const Polyline& local, Polyline mm, const std::string& origin,
-                 const Style& style);
+  void map_to_mm(Polyline& points, const Affine& to_mm) const;
+  void hand_over(const Subpath& sp, Point local_front, Point local_back, Polyline mm,
+                 const std::string& origin, const Style& style);
   void load_use();  // traversal.cpp
 
   Shared* shared_;

@@ -1,5 +1,7 @@
 #include "geometry/ring.hpp"
 
+#include <cmath>
+
 namespace kerf::geometry {
 
 double signed_area(const Polyline& ring) {
@@ -39,15 +41,26 @@ bool point_in_ring(const Polyline& ring, Point p) {
   return inside;
 }
 
+namespace {
+
+// distance(a, b) > eps, without the hypot where one coordinate already differs by more: hypot
+// is never below |dx| or |dy| (it rounds faithfully), so the answer is the same. A NaN in the
+// other coordinate makes hypot NaN: left to it.
+bool farther_than(Point a, Point b, double eps) {
+  const double dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  if ((dx > eps && !std::isnan(dy)) || (dy > eps && !std::isnan(dx))) return true;
+  return distance(a, b) > eps;
+}
+
+}  // namespace
+
+// In place: the kept points move forward over the dropped ones.
 void remove_duplicate_points(Polyline& ring, double eps) {
-  if (ring.empty()) return;
-  Polyline out;
-  out.reserve(ring.size());
-  for (Point p : ring) {
-    if (out.empty() || distance(out.back(), p) > eps) out.push_back(p);
-  }
-  while (out.size() > 1 && distance(out.back(), out.front()) <= eps) out.pop_back();
-  ring = std::move(out);
+  size_t kept = 0;
+  for (size_t i = 0; i < ring.size(); ++i)
+    if (kept == 0 || farther_than(ring[kept - 1], ring[i], eps)) ring[kept++] = ring[i];
+  ring.resize(kept);
+  while (ring.size() > 1 && !farther_than(ring.back(), ring.front(), eps)) ring.pop_back();
 }
 
 }  // namespace kerf::geometry

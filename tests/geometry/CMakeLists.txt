@@ -3,7 +3,8 @@ kerf_test(kerf_geometry_test
   DEPS kerf_geometry)
 
 # The CGAL boundary: find_crossing against the exact sweep over every edge (the reference
-# needs CGAL itself), winding_boundary's fast path against its exact arrangement.
+# needs CGAL itself), winding_boundary's fast path against its exact arrangement, find_contacts'
+# first pass against every pair of edges.
 kerf_test(kerf_geometry_cgal_test
-  SOURCES crossings_test.cpp winding_test.cpp
+  SOURCES crossings_test.cpp winding_test.cpp contacts_test.cpp
   DEPS kerf_geometry_cgal CGAL::CGAL)

@@ -41,7 +41,94 @@ Point meeting_point(const Kernel::Segment_2& s, const Kernel::Segment_2& t) {
   return {s.source().x(), s.source().y()};
 }
 
+// The first pass boxes runs of this many consecutive edges: an eighth of the boxes for CGAL's
+// box intersection (most of find_contacts' time on a drawing whose loops do not meet), for 2K
+// cheap box tests per edge against its neighbour runs. The answer does not depend on it, only
+// the time (tests/geometry/contacts_test.cpp compares both passes on every run length).
+constexpr size_t kContactRun = 8;
+
+struct RunId {
+  size_t ring;
+  size_t first;  // edges first .. first + count - 1
+  size_t count;
+};
+using RunBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, RunId>;
+
+struct EdgeBox {
+  double xmin, ymin, xmax, ymax;
+};
+
+EdgeBox edge_box(const Polyline& ring, size_t i) {
+  const Point a = ring[i % ring.size()], b = ring[(i + 1) % ring.size()];
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+}
+
+bool overlap(const EdgeBox& e, const EdgeBox& f) {
+  return e.xmin <= f.xmax && f.xmin <= e.xmax && e.ymin <= f.ymax && f.ymin <= e.ymax;
+}
+
+// Thrown out of the box intersection at the first contact: the full pass takes over.
+struct Met {};
+
+// Edges i of ring r and j of ring s (not consecutive in one ring) meet: find_contacts' test.
+bool edges_meet(const std::vector<Polyline>& rings, size_t r, size_t i, size_t s, size_t j) {
+  if (r == s) {
+    const size_t n = rings[r].size();
+    if (i == j || (i + 1) % n == j || (j + 1) % n == i) return false;
+  }
+  if (!overlap(edge_box(rings[r], i), edge_box(rings[s], j))) return false;
+  return CGAL::do_intersect(Kernel::Segment_2(at(rings[r], i), at(rings[r], i + 1)),
+                            Kernel::Segment_2(at(rings[s], j), at(rings[s], j + 1)));
+}
+
+// The edges of run `a` whose boxes reach into `box`.
+void edges_into(const std::vector<Polyline>& rings, const RunId& a, const EdgeBox& box,
+                std::vector<size_t>& out) {
+  out.clear();
+  for (size_t i = a.first; i < a.first + a.count; ++i)
+    if (overlap(edge_box(rings[a.ring], i), box)) out.push_back(i);
+}
+
+EdgeBox box_of(const RunBox& b) { return {b.min_coord(0), b.min_coord(1), b.max_coord(0), b.max_coord(1)}; }
+
 }  // namespace
+
+// Runs of `run` edges are boxed; the edges of two runs whose boxes overlap, and of one run,
+// are tested pairwise after their own boxes.
+bool any_contact(const std::vector<Polyline>& rings, size_t run) {
+  std::vector<RunBox> boxes;
+  for (size_t r = 0; r < rings.size(); ++r) {
+    const Polyline& ring = rings[r];
+    const size_t n = ring.size();
+    for (size_t i = 0; n > 3 && i < n; ++i)
+      if (folds_back(at(ring, i), at(ring, i + 1), at(ring, i + 2))) return true;
+    for (size_t first = 0; first < n; first += run) {
+      const RunId id{r, first, std::min(run, n - first)};
+      CGAL::Bbox_2 box = at(ring, first).bbox();
+      for (size_t i = first + 1; i <= first + id.count; ++i) box += at(ring, i).bbox();
+      boxes.emplace_back(box, id);
+      for (size_t i = first; i < first + id.count; ++i)
+        for (size_t j = i + 2; j < first + id.count; ++j)
+          if (edges_meet(rings, r, i, r, j)) return true;
+    }
+  }
+  std::vector<size_t> in_a, in_b;
+  auto report = [&](const RunBox& x, const RunBox& y) {
+    edges_into(rings, x.info(), box_of(y), in_a);
+    if (in_a.empty()) return;
+    edges_into(rings, y.info(), box_of(x), in_b);
+    for (size_t i : in_a)
+      for (size_t j : in_b)
+        if (edges_meet(rings, x.info().ring, i, y.info().ring, j)) throw Met{};
+  };
+  try {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
+  } catch (const Met&) {
+    return true;
+  }
+  return false;
+}
+
 
 bool Contacts::none() const {
   return pairs.empty() && !flat_triangle && std::find(self.begin(), self.end(), true) == self.end();
@@ -51,13 +138,16 @@ Contacts find_contacts(const std::vector<Polyline>& rings) {
   Contacts out;
   out.self.assign(rings.size(), false);
   out.self_at.assign(rings.size(), Point{});
+  for (const Polyline& r : rings)
+    if (r.size() == 3 && CGAL::collinear(at(r, 0), at(r, 1), at(r, 2))) out.flat_triangle = true;
+  // Most drawings' loops do not meet: a cheaper pass says so, and finds nothing else.
+  if (!any_contact(rings, kContactRun)) return out;
   std::vector<Box> boxes;
   size_t edges = 0;
   for (const Polyline& r : rings) edges += r.size();
   boxes.reserve(edges);
   for (size_t r = 0; r < rings.size(); ++r) {
     const size_t n = rings[r].size();
-    if (n == 3 && CGAL::collinear(at(rings[r], 0), at(rings[r], 1), at(rings[r], 2))) out.flat_triangle = true;
     for (size_t i = 0; i < n; ++i) {
       const CgalPoint a = at(rings[r], i), b = at(rings[r], i + 1);
       boxes.emplace_back(a.bbox() + b.bbox(), EdgeId{r, i});

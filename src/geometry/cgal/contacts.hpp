@@ -32,4 +32,10 @@ struct Contacts {
 // Rings are closed (the first point is not repeated) and have no zero-length edges.
 Contacts find_contacts(const std::vector<Polyline>& rings);
 
+// Whether find_contacts finds a ring that meets itself or another (a flat triangle aside), by
+// the same exact predicates, boxing runs of `run` >= 1 consecutive edges for CGAL's box
+// intersection and testing their edges pairwise. It stops at the first contact; find_contacts
+// runs it first (with run = kContactRun in contacts.cpp), and its full pass only when it says yes.
+bool any_contact(const std::vector<Polyline>& rings, size_t run);
+
 }  // namespace kerf::geometry::cgal

@@ -56,34 +56,97 @@ RingFacts facts_of(const Polyline& r) {
   return f;
 }
 
-// A non-vertical edge in the sweep, left end first.
-struct SweepEdge {
+// A non-vertical edge, left end first.
+struct Edge {
   Point l, r;
-  size_t ring;
-  bool rightward;  // the ring runs from l to r: its left side is above
 };
 
-// Edges crossing the sweep line, bottom to top. Every two of them overlap in x and do not
-// meet, so one end's side of the other edge orders them; points are compared with the edges
-// just left of them.
+// Of two edges that overlap in x and do not meet, whether e is below f: one end's side of the
+// other edge orders them (the other end's where they share their left end).
+bool below(const Edge& e, const Edge& f) {
+  if (e.l.x <= f.l.x) {
+    CGAL::Orientation o = turn(e.l, e.r, f.l);
+    if (o == CGAL::COLLINEAR) o = turn(e.l, e.r, f.r);  // they share their left end
+    return o == CGAL::LEFT_TURN;
+  }
+  CGAL::Orientation o = turn(f.l, f.r, e.l);
+  if (o == CGAL::COLLINEAR) o = turn(f.l, f.r, e.r);
+  return o == CGAL::RIGHT_TURN;
+}
+
+// A maximal run of a ring's edges that all go right (or all left), vertical ones among them:
+// x-monotone, so at most one of its non-vertical edges spans any x. The sweep holds these
+// rather than edges: a ring has far fewer of them (10^6 edges of 600 rings, about 1200).
+struct Chain {
+  const Polyline* ring = nullptr;
+  size_t ring_index = 0;
+  size_t first = 0;  // ring vertex where the run starts, in ring order
+  size_t count = 0;  // edges
+  bool rightward = true;  // the ring runs left to right along it: its left side is above
+
+  // The k-th vertex from the left.
+  Point vertex(size_t k) const {
+    const size_t n = ring->size();
+    return (*ring)[(first + (rightward ? k : count - k)) % n];
+  }
+  double lo() const { return vertex(0).x; }
+  double hi() const { return vertex(count).x; }
+
+  // The edge over x: with `at_end`, the one with l.x < x <= r.x (lo < x <= hi), else the one
+  // with l.x <= x < r.x (lo <= x < hi).
+  Edge edge_at(double x, bool at_end) const {
+    size_t lo_k = 1, hi_k = count;  // the first vertex k past x lies in [lo_k, hi_k]
+    while (lo_k < hi_k) {
+      const size_t mid = lo_k + (hi_k - lo_k) / 2;
+      const double vx = vertex(mid).x;
+      if (at_end ? vx >= x : vx > x) hi_k = mid;
+      else lo_k = mid + 1;
+    }
+    return {vertex(lo_k - 1), vertex(lo_k)};
+  }
+};
+
+// The ring's chains, from its xy-least vertex: the edges before it come from the right and
+// those after it leave to the right, so no chain wraps round it.
+void add_chains(const Polyline& r, size_t index, size_t leftmost, std::vector<Chain>& out) {
+  const size_t n = r.size();
+  int dir = 0;  // of the chain being grown: +1 right, -1 left, 0 none yet
+  size_t start = 0;  // its first edge, counted from the leftmost vertex
+  for (size_t k = 0; k <= n; ++k) {
+    int d = 0;
+    if (k < n) {
+      const Point a = r[(leftmost + k) % n], b = r[(leftmost + k + 1) % n];
+      d = a.x < b.x ? 1 : a.x > b.x ? -1 : 0;
+    }
+    if (k < n && (d == 0 || dir == 0 || d == dir)) {
+      if (d != 0) dir = d;
+      continue;
+    }
+    if (dir != 0) out.push_back({&r, index, (leftmost + start) % n, k - start, dir > 0});
+    start = k;
+    dir = d;
+  }
+}
+
+// Chains crossing the sweep line, bottom to top, compared by their edges at the line's x (just
+// right of it): chains do not cross, so the order holds while both are in. Points are
+// compared with the edges just left of them.
 struct Below {
   using is_transparent = void;
-  const std::vector<SweepEdge>* edges;
+  const std::vector<Chain>* chains;
+  const double* x;  // where the sweep inserts
   bool operator()(size_t i, size_t j) const {
-    const SweepEdge& e = (*edges)[i];
-    const SweepEdge& f = (*edges)[j];
     if (i == j) return false;
-    if (e.l.x <= f.l.x) {
-      CGAL::Orientation o = turn(e.l, e.r, f.l);
-      if (o == CGAL::COLLINEAR) o = turn(e.l, e.r, f.r);  // they share their left end
-      return o == CGAL::LEFT_TURN;
-    }
-    CGAL::Orientation o = turn(f.l, f.r, e.l);
-    if (o == CGAL::COLLINEAR) o = turn(f.l, f.r, e.r);
-    return o == CGAL::RIGHT_TURN;
+    return below((*chains)[i].edge_at(*x, false), (*chains)[j].edge_at(*x, false));
   }
-  bool operator()(size_t i, Point p) const { return turn((*edges)[i].l, (*edges)[i].r, p) == CGAL::LEFT_TURN; }
-  bool operator()(Point p, size_t i) const { return turn((*edges)[i].l, (*edges)[i].r, p) == CGAL::RIGHT_TURN; }
+  bool operator()(size_t i, Point p) const {
+    const Edge e = (*chains)[i].edge_at(p.x, true);
+    return turn(e.l, e.r, p) == CGAL::LEFT_TURN;
+  }
+  bool operator()(Point p, size_t i) const {
+    const Edge e = (*chains)[i].edge_at(p.x, true);
+    return turn(e.l, e.r, p) == CGAL::RIGHT_TURN;
+  }
 };
 
 // The winding number just outside each ring, next to its leftmost vertex p: the winding just
@@ -92,27 +155,23 @@ struct Below {
 std::vector<int> windings_outside(const std::vector<Polyline>& rings, const std::vector<RingFacts>& facts) {
   std::vector<int> out(rings.size(), 0);
   if (rings.size() < 2) return out;
-  std::vector<SweepEdge> edges;
-  for (size_t k = 0; k < rings.size(); ++k) {
-    const Polyline& r = rings[k];
-    for (size_t i = 0; i < r.size(); ++i) {
-      const Point a = r[i], b = r[(i + 1) % r.size()];
-      if (a.x != b.x) edges.push_back(a.x < b.x ? SweepEdge{a, b, k, true} : SweepEdge{b, a, k, false});
-    }
-  }
+  std::vector<Chain> chains;
+  for (size_t k = 0; k < rings.size(); ++k) add_chains(rings[k], k, facts[k].leftmost, chains);
   enum Kind { Query, Remove, Insert };  // the order at one x
   std::vector<std::tuple<double, Kind, size_t>> events;
-  events.reserve(2 * edges.size() + rings.size());
+  events.reserve(2 * chains.size() + rings.size());
   for (size_t k = 0; k < rings.size(); ++k) events.emplace_back(rings[k][facts[k].leftmost].x, Query, k);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    events.emplace_back(edges[i].l.x, Insert, i);
-    events.emplace_back(edges[i].r.x, Remove, i);
+  for (size_t i = 0; i < chains.size(); ++i) {
+    events.emplace_back(chains[i].lo(), Insert, i);
+    events.emplace_back(chains[i].hi(), Remove, i);
   }
   std::sort(events.begin(), events.end());
-  std::set<size_t, Below> line(Below{&edges});
-  std::vector<std::set<size_t, Below>::iterator> where(edges.size());
+  double sweep_x = 0;
+  std::set<size_t, Below> line(Below{&chains, &sweep_x});
+  std::vector<std::set<size_t, Below>::iterator> where(chains.size());
   for (const auto& [x, kind, id] : events) {
     if (kind == Insert) {
+      sweep_x = x;
       where[id] = line.insert(id).first;
     } else if (kind == Remove) {
       line.erase(where[id]);
@@ -120,10 +179,10 @@ std::vector<int> windings_outside(const std::vector<Polyline>& rings, const std:
       const Point p = rings[id][facts[id].leftmost];
       auto above = line.lower_bound(p);
       if (above == line.begin()) continue;
-      const SweepEdge& e = edges[*std::prev(above)];
+      const Chain& c = chains[*std::prev(above)];
       // The ring's left side has the greater winding, by one.
-      const int on_left = out[e.ring] + (facts[e.ring].orientation > 0 ? 1 : 0);
-      out[id] = e.rightward ? on_left : on_left - 1;
+      const int on_left = out[c.ring_index] + (facts[c.ring_index].orientation > 0 ? 1 : 0);
+      out[id] = c.rightward ? on_left : on_left - 1;
     }
   }
   return out;
