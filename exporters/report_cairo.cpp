@@ -6,12 +6,25 @@
 
 namespace kerf::exporters::detail {
 
+namespace {
+
+// geometry::distance(a, b) >= kMinStep, without the hypot where the answer is plain: the
+// distance is at least the larger of |dx| and |dy| and at most their sum.
+bool step_apart(Point a, Point b) {
+  const double dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  if (std::max(dx, dy) >= kMinStep) return true;
+  if (dx + dy < 0.9 * kMinStep) return false;
+  return geometry::distance(a, b) >= kMinStep;
+}
+
+}  // namespace
+
 Polyline to_page(const Polyline& pts, const Xform& t, bool closed) {
   Polyline out;
   out.reserve(pts.size() + 1);
   for (const Point& p : pts) {
     const Point q = t(p);
-    if (out.empty() || geometry::distance(q, out.back()) >= kMinStep) out.push_back(q);
+    if (out.empty() || step_apart(q, out.back())) out.push_back(q);
   }
   if (!pts.empty()) {
     const Point last = t(closed ? pts.front() : pts.back());

@@ -69,8 +69,9 @@ void side_panel(cairo_t* cr, const ReportInput& in, bool more_pages, ReportPlace
   }
 }
 
-void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const std::string& what, int page,
-                   bool more_pages, const std::vector<Detail>& details, bool inset, ReportPlacement* placement) {
+void draw_map_page(cairo_t* cr, const ReportInput& in, const MapBounds& bounds, const BBox& frame,
+                   const std::string& what, int page, bool more_pages, const std::vector<Detail>& details, bool inset,
+                   ReportPlacement* placement) {
   page_start(cr);
   page_header(cr, in, what, page);
   status_line(cr, in);
@@ -84,7 +85,7 @@ void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const 
   cairo_rectangle(cr, area.x, area.y, area.w, area.h);
   cairo_clip(cr);
   InkGrid grid(area);
-  MapPainter painter(cr, in, t, grid, area);
+  MapPainter painter(cr, in, t, grid, area, &bounds);
   painter.record_into(placement);
   if (placement) placement->map = {area.x, area.y, area.w, area.h};
   if (spot) {
@@ -102,7 +103,7 @@ void draw_map_page(cairo_t* cr, const ReportInput& in, const BBox& frame, const 
   // Every detail is marked where it is; the first also gets the inset when a corner is free.
   for (size_t i = 0; i < details.size(); ++i)
     if (!(spot && i == 0)) detail_marker(cr, details[i], t);
-  if (spot) draw_inset(cr, in, details.front(), *spot, t);
+  if (spot) draw_inset(cr, in, details.front(), *spot, t, &bounds);
   cairo_restore(cr);
   frame_box(cr, area, kRule, 0.6);
   scale_bar(cr, t, area.x + 4.0, area.y + area.h + 14.0, 150.0, true);
@@ -151,17 +152,18 @@ ReportLayout layout_of_overview(const ReportInput& in) {
 void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const DocumentHooks& hooks) {
   int page = 1;
   const BBox all = everything(in);
+  const MapBounds bounds = map_bounds(in);  // once: every page's map skips what lies off it
   std::vector<Detail> details = find_details(in, fit(all, map_area()));
   // One page shows one detail, in its inset; the PDF gives each its own page as well.
   if (!all_pages && details.size() > 1) details.resize(1);
   if (hooks.bookmark) hooks.bookmark("Overview", page);
-  draw_map_page(cr, in, all, "overview", page, all_pages, details, true, hooks.placement);
+  draw_map_page(cr, in, bounds, all, "overview", page, all_pages, details, true, hooks.placement);
   if (!all_pages) return;
   for (const Detail& d : details) {
     hooks.next_page();
     ++page;
     if (hooks.bookmark) hooks.bookmark("Detail " + d.name, page);
-    draw_map_page(cr, in, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr);
+    draw_map_page(cr, in, bounds, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr);
   }
   if (in.parts.size() > 1)
     for (size_t i = 0; i < in.parts.size(); ++i) {
@@ -169,7 +171,7 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
       ++page;
       const std::string what = "part " + std::to_string(i + 1) + " of " + std::to_string(in.parts.size());
       if (hooks.bookmark) hooks.bookmark("Part " + std::to_string(i + 1), page);
-      draw_map_page(cr, in, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr);
+      draw_map_page(cr, in, bounds, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr);
     }
   hooks.next_page();
   ++page;

@@ -24,13 +24,32 @@ class InkGrid {
     v_.assign(static_cast<size_t>(nx_ * ny_), 0);
   }
 
+  // Discs of r cells every half cell along the line. What it skips changes nothing: a
+  // segment whose discs all fall off the grid, a disc on the cell of the one before it.
   void mark_line(const Polyline& page, double width) {
     const int r = static_cast<int>(std::ceil(0.5 * width / kCell - 0.5));
+    const double reach = (r + 1) * kCell;  // a disc centred further off the grid marks nothing
+    const double x0 = b_.x - reach, x1 = b_.x + nx_ * kCell + reach;
+    const double y0 = b_.y - reach, y1 = b_.y + ny_ * kCell + reach;
+    int last_i = 0, last_j = 0;
+    bool have_last = false;
     for (size_t i = 0; i < page.size(); ++i) {
       const Point a = page[i], b = i + 1 < page.size() ? page[i + 1] : page[i];
-      const double d = geometry::distance(a, b);
-      const int steps = std::max(1, static_cast<int>(std::ceil(d / (0.5 * kCell))));
-      for (int k = 0; k <= steps; ++k) mark_disc(a + (b - a) * (static_cast<double>(k) / steps), r);
+      if (std::max(a.x, b.x) < x0 || std::min(a.x, b.x) > x1 || std::max(a.y, b.y) < y0 || std::min(a.y, b.y) > y1) {
+        have_last = false;
+        continue;
+      }
+      // Most segments of a dense drawing are shorter than a half cell: one step, no hypot.
+      const bool short_one = std::abs(b.x - a.x) + std::abs(b.y - a.y) <= kShortSegment;
+      const double d = short_one ? 0.0 : geometry::distance(a, b);
+      const int steps = short_one ? 1 : std::max(1, static_cast<int>(std::ceil(d / (0.5 * kCell))));
+      for (int k = 0; k <= steps; ++k) {
+        const Point p = a + (b - a) * (static_cast<double>(k) / steps);
+        const int ci = cx(p.x), cj = cy(p.y);
+        if (have_last && ci == last_i && cj == last_j) continue;
+        mark_disc(ci, cj, r);
+        last_i = ci, last_j = cj, have_last = true;
+      }
     }
   }
   void mark_rect(const Rect& r) {
@@ -56,6 +75,8 @@ class InkGrid {
 
  private:
   static constexpr double kCell = 3.0;
+  // |dx| + |dy| up to this gives a hypot below a half cell, so one step (with room for rounding).
+  static constexpr double kShortSegment = 0.45 * kCell;
   int cx(double x) const { return static_cast<int>(std::floor((x - b_.x) / kCell)); }
   int cy(double y) const { return static_cast<int>(std::floor((y - b_.y) / kCell)); }
   size_t idx(int i, int j) const { return static_cast<size_t>(j * (nx_ + 1) + i); }
@@ -65,8 +86,7 @@ class InkGrid {
   void set(int i, int j) {
     if (inside(i, j)) v_[static_cast<size_t>(j * nx_ + i)] = 1;
   }
-  void mark_disc(Point p, int r) {
-    const int i0 = cx(p.x), j0 = cy(p.y);
+  void mark_disc(int i0, int j0, int r) {
     for (int j = j0 - r; j <= j0 + r; ++j)
       for (int i = i0 - r; i <= i0 + r; ++i) set(i, j);
   }

@@ -147,7 +147,8 @@ void detail_marker(cairo_t* cr, const Detail& d, const Xform& t) {
   label(cr, r.x + 1.0, r.y - 3.0, d.name, kGrey);
 }
 
-void draw_inset(cairo_t* cr, const ReportInput& in, const Detail& d, const Rect& box, const Xform& overview) {
+void draw_inset(cairo_t* cr, const ReportInput& in, const Detail& d, const Rect& box, const Xform& overview,
+                const MapBounds* bounds) {
   // A connector from the marked box on the overview to the inset's nearest corner.
   const Rect m = page_rect(d.frame, overview);
   auto corners = [](const Rect& r) {
@@ -171,7 +172,7 @@ void draw_inset(cairo_t* cr, const ReportInput& in, const Detail& d, const Rect&
   cairo_rectangle(cr, inner.x, inner.y, inner.w, inner.h);
   cairo_clip(cr);
   InkGrid grid(inner);
-  MapPainter(cr, in, t, grid, inner).draw();
+  MapPainter(cr, in, t, grid, inner, bounds).draw();
   cairo_restore(cr);
   frame_box(cr, box, kGrey, 0.9);
   font(cr, 8.0, true);

@@ -31,7 +31,10 @@ std::optional<Rect> inset_spot(const ReportInput& in, const Xform& t, const Rect
 // The detail's place on the overview: a box with its letter.
 void detail_marker(cairo_t* cr, const Detail& d, const Xform& t);
 
-// The inset in `box` with a connector to its marker on the overview.
-void draw_inset(cairo_t* cr, const ReportInput& in, const Detail& d, const Rect& box, const Xform& overview);
+// The inset in `box` with a connector to its marker on the overview; `bounds` as MapPainter
+// takes them (report_map.hpp).
+struct MapBounds;
+void draw_inset(cairo_t* cr, const ReportInput& in, const Detail& d, const Rect& box, const Xform& overview,
+                const MapBounds* bounds = nullptr);
 
 }  // namespace kerf::exporters::detail

@@ -15,9 +15,9 @@ void MapPainter::relief_labels() {
   };
   for (const auto& g : cluster(in_.unreachable, mid, 24.0)) {
     const ReportUnreachable& u = *g.front();
-    const Polyline page = to_page(u.relief_cut, t_, false);
     const Point m = *mid(u);
     if (!visible(m)) continue;
+    const Polyline page = to_page(u.relief_cut, t_, false);
     Point d = page.back() - page.front();
     d = d * (1.0 / std::max(1e-9, geometry::norm(d)));
     const Point n{-d.y, d.x};
@@ -134,7 +134,8 @@ void MapPainter::start_mark() {
 void MapPainter::order_badges() {
   std::vector<const ReportSection*> cut;
   for (const auto& s : in_.sections)
-    if (s.order >= 0 && loop_points(s.loop)) cut.push_back(&s);
+    if (s.order >= 0 && loop_points(s.loop) && may_show(&MapBounds::loops, static_cast<size_t>(s.loop)))
+      cut.push_back(&s);  // a badge off the view is not drawn: its loop's arc table is not built
   std::sort(cut.begin(), cut.end(), [](auto* a, auto* b) { return a->order < b->order; });
   constexpr double kR = 6.5;
   for (const ReportSection* s : cut) {
@@ -200,10 +201,10 @@ void MapPainter::unreachable_labels() {
     }
   }
   for (const auto& g : groups) {
+    if (!visible({0.5 * (g.box.xmin + g.box.xmax), 0.5 * (g.box.ymin + g.box.ymax)})) continue;
     const std::string s = "unreachable " + length_text(g.length) + (g.count > 1 ? " (" + std::to_string(g.count) + ")" : "");
     font(cr_, 7.5, true);
     const double w = text_width(cr_, s) + 2.0;
-    if (!visible({0.5 * (g.box.xmin + g.box.xmax), 0.5 * (g.box.ymin + g.box.ymax)})) continue;
     BBox halo = g.box;
     halo.add(Point{g.box.xmin - 5.0, g.box.ymin - 5.0});
     halo.add(Point{g.box.xmax + 5.0, g.box.ymax + 5.0});

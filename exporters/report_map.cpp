@@ -5,6 +5,44 @@
 #include <cmath>
 
 namespace kerf::exporters::detail {
+namespace {
+
+// How far off the view (pt) a line may lie and still be drawn: more than any line's half
+// width, an arrowhead or the reverse moves' offset, and more than the ink grid's reach (a
+// mark_line disc of 2 cells of 3 pt round a point one cell off the grid). Pinned by
+// ReportCull.PartPageDrawsTheSameAsDrawingEverything (tests/report).
+constexpr double kCullMargin = 24.0;
+
+Rect grown(const Rect& r, double d) { return {r.x - d, r.y - d, r.w + 2 * d, r.h + 2 * d}; }
+
+bool overlap(const Rect& a, const Rect& b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+bool segment_near(Point a, Point b, const Rect& r) {
+  return std::max(a.x, b.x) >= r.x && std::min(a.x, b.x) <= r.x + r.w && std::max(a.y, b.y) >= r.y &&
+         std::min(a.y, b.y) <= r.y + r.h;
+}
+
+BBox box_of(const Polyline& pts) {
+  BBox b;
+  add_points(b, pts);
+  return b;
+}
+
+}  // namespace
+
+MapBounds map_bounds(const ReportInput& in) {
+  MapBounds m;
+  for (const auto& l : in.loops) m.loops.push_back(box_of(l.points));
+  for (const auto& c : in.closure) m.closure.push_back(box_of(c));
+  for (const auto& r : in.runs) m.runs.push_back(box_of(r.points));
+  for (const auto& u : in.unreachable) {
+    m.unreachable.push_back(box_of(u.points));
+    m.relief.push_back(box_of(u.relief_cut));
+  }
+  return m;
+}
 
 Point page_tangent(const LoopArc& loop, double s, const Xform& t) {
   const double ds = std::max(0.5 / t.scale, 1e-6);
@@ -37,9 +75,33 @@ void MapPainter::draw() {
   relief_labels();
 }
 
+bool MapPainter::may_show(std::vector<BBox> MapBounds::*list, size_t i) const {
+  if (!bounds_) return true;
+  const BBox& b = (bounds_->*list)[i];
+  return !b.empty() && overlap(page_rect(b, t_), grown(view_, kCullMargin));
+}
+
 void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
   stroke_line(cr_, page, c, width, alpha, cap);
   grid_.mark_line(page, width);
+}
+
+void MapPainter::solid_line(const Polyline& page, Rgb c, double width) {
+  if (page.size() < 2) return line(page, c, width);  // a dot: its mark counts
+  const Rect near = grown(view_, kCullMargin);
+  // Stretches of consecutive segments near the view, [first, last] vertex each.
+  std::vector<std::pair<size_t, size_t>> keep;
+  for (size_t i = 0; i + 1 < page.size(); ++i) {
+    if (!segment_near(page[i], page[i + 1], near)) continue;
+    if (!keep.empty() && keep.back().second == i) keep.back().second = i + 1;
+    else keep.emplace_back(i, i + 1);
+  }
+  if (keep.size() == 1 && keep.front().first == 0 && keep.front().second + 1 == page.size()) {
+    line(page, c, width);
+    return;
+  }
+  for (const auto& [first, last] : keep)
+    line(Polyline(page.begin() + static_cast<long>(first), page.begin() + static_cast<long>(last) + 1), c, width);
 }
 
 void MapPainter::place_label(Point at, const std::string& s, Rgb c, double size) {
@@ -51,10 +113,6 @@ void MapPainter::place_label(Point at, const std::string& s, Rgb c, double size)
 }
 
 namespace {
-
-bool overlap(const Rect& a, const Rect& b) {
-  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
-}
 
 bool inside(const Rect& outer, const Rect& r) {
   return r.x >= outer.x && r.y >= outer.y && r.x + r.w <= outer.x + outer.w && r.y + r.h <= outer.y + outer.h;
@@ -97,8 +155,9 @@ std::vector<Point> MapPainter::around_box(const BBox& b, double w, double h) con
 }
 
 void MapPainter::unreachable_bands() {
-  for (const auto& u : in_.unreachable) {
-    Polyline page = to_page(u.points, t_, false);
+  for (size_t i = 0; i < in_.unreachable.size(); ++i) {
+    if (!may_show(&MapBounds::unreachable, i)) continue;
+    Polyline page = to_page(in_.unreachable[i].points, t_, false);
     if (page.size() == 1) page.push_back(page.front());
     // The band is under everything: it takes no room from labels.
     stroke_line(cr_, page, kUnreachable, kUnreachableWidth, 0.55);
@@ -107,12 +166,14 @@ void MapPainter::unreachable_bands() {
 
 void MapPainter::closure() {
   dashes(cr_, 5.0, 3.0);
-  for (const auto& c : in_.closure) line(to_page(c, t_, true), kClosure, 0.8);
+  for (size_t i = 0; i < in_.closure.size(); ++i)
+    if (may_show(&MapBounds::closure, i)) line(to_page(in_.closure[i], t_, true), kClosure, 0.8);
   no_dashes(cr_);
 }
 
 void MapPainter::target() {
-  for (const auto& l : in_.loops) line(to_page(l.points, t_, true), kTarget, 0.7);
+  for (size_t i = 0; i < in_.loops.size(); ++i)
+    if (may_show(&MapBounds::loops, i)) solid_line(to_page(in_.loops[i].points, t_, true), kTarget, 0.7);
 }
 
 void MapPainter::section_bands() {
@@ -120,43 +181,49 @@ void MapPainter::section_bands() {
   for (char type : {'O', 'I', 'C', 'S'})
     for (const auto& s : in_.sections) {
       if (s.type != type) continue;
-      if (!loop_points(s.loop)) continue;
+      if (!loop_points(s.loop) || !may_show(&MapBounds::loops, static_cast<size_t>(s.loop))) continue;
       Polyline page = to_page(arc(s.loop).stretch(s.s0, s.s1, s.length), t_, false);
       if (page.size() == 1) page.push_back(page.front());
-      line(page, type_colour(s.type), kBandWidth);
+      solid_line(page, type_colour(s.type), kBandWidth);
     }
 }
 
 void MapPainter::path_lines() {
   // Forward cuts, then links, then reverse moves on top (they retrace earlier kerf).
-  for (const auto& r : in_.runs)
-    if (r.direction > 0 && r.kind != 'L') line(to_page(r.points, t_, false), type_colour(r.kind), kRunWidth);
-  for (const auto& r : in_.runs)
-    if (r.direction > 0 && r.kind == 'L') {
-      const Polyline page = to_page(r.points, t_, false);
-      line(page, kLinkEdge, kLinkWidth + 1.0);
-      line(page, kLink, kLinkWidth);
+  const auto& runs = in_.runs;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].direction > 0 && runs[i].kind != 'L' && may_show(&MapBounds::runs, i))
+      solid_line(to_page(runs[i].points, t_, false), type_colour(runs[i].kind), kRunWidth);
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].direction > 0 && runs[i].kind == 'L' && may_show(&MapBounds::runs, i)) {
+      const Polyline page = to_page(runs[i].points, t_, false);
+      solid_line(page, kLinkEdge, kLinkWidth + 1.0);
+      solid_line(page, kLink, kLinkWidth);
     }
   dashes(cr_, 3.0, 1.8);
-  for (const auto& r : in_.runs)
-    if (r.direction < 0)
-      line(offset(to_page(r.points, t_, false), kReverseOffset), kReverse, kReverseWidth, 1.0, CAIRO_LINE_CAP_BUTT);
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].direction < 0 && may_show(&MapBounds::runs, i))
+      line(offset(to_page(runs[i].points, t_, false), kReverseOffset), kReverse, kReverseWidth, 1.0,
+           CAIRO_LINE_CAP_BUTT);
   no_dashes(cr_);
 }
 
 void MapPainter::direction_arrows() {
-  for (const auto& r : in_.runs)
-    if (r.direction > 0)
-      arrows_along(cr_, to_page(r.points, t_, false), r.kind == 'L' ? kLinkEdge : type_colour(r.kind), kArrowSize,
-                   kArrowSpacing, 24.0);
-  for (const auto& r : in_.runs)
-    if (r.direction < 0)
-      arrows_along(cr_, offset(to_page(r.points, t_, false), kReverseOffset), kReverse, 4.5, kArrowSpacing, 24.0);
+  const auto& runs = in_.runs;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].direction > 0 && may_show(&MapBounds::runs, i))
+      arrows_along(cr_, to_page(runs[i].points, t_, false), runs[i].kind == 'L' ? kLinkEdge : type_colour(runs[i].kind),
+                   kArrowSize, kArrowSpacing, 24.0);
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].direction < 0 && may_show(&MapBounds::runs, i))
+      arrows_along(cr_, offset(to_page(runs[i].points, t_, false), kReverseOffset), kReverse, 4.5, kArrowSpacing, 24.0);
 }
 
 void MapPainter::relief_cuts() {
   dashes(cr_, 6.0, 3.0);
-  for (const auto& u : in_.unreachable) line(to_page(u.relief_cut, t_, false), kRelief, 1.8, 1.0, CAIRO_LINE_CAP_BUTT);
+  for (size_t i = 0; i < in_.unreachable.size(); ++i)
+    if (may_show(&MapBounds::relief, i))
+      line(to_page(in_.unreachable[i].relief_cut, t_, false), kRelief, 1.8, 1.0, CAIRO_LINE_CAP_BUTT);
   no_dashes(cr_);
 }
 

@@ -20,6 +20,15 @@ namespace kerf::exporters::detail {
 
 using LoopArc = loop_arc::ArcTable<Point>;
 
+// Drawing boxes (mm) of the long polylines a map draws, made once per report: a view that
+// shows only a part of the drawing (a part's page, a detail, an inset) skips what lies wholly
+// off it instead of mapping, stroking and clipping every vertex of the plan on every page.
+struct MapBounds {
+  std::vector<BBox> loops, closure, runs;  // by index into ReportInput's lists
+  std::vector<BBox> unreachable, relief;   // of each unreachable stretch and its relief cut
+};
+MapBounds map_bounds(const ReportInput& in);
+
 // Direction of the loop at arc length s, in page units (unit vector, y down).
 Point page_tangent(const LoopArc& loop, double s, const Xform& t);
 
@@ -32,8 +41,11 @@ void scale_bar(cairo_t* cr, const Xform& t, double x, double y, double max_w, bo
 
 class MapPainter {
  public:
-  MapPainter(cairo_t* cr, const ReportInput& in, const Xform& t, InkGrid& grid, Rect view)
-      : cr_(cr), in_(in), t_(t), grid_(grid), view_(view), arcs_(in.loops.size()) {}
+  // With `bounds` (map_bounds(in)), what lies wholly off the view is not drawn at all;
+  // without, everything is drawn and clipped. The view looks the same either way.
+  MapPainter(cairo_t* cr, const ReportInput& in, const Xform& t, InkGrid& grid, Rect view,
+             const MapBounds* bounds = nullptr)
+      : cr_(cr), in_(in), t_(t), grid_(grid), view_(view), bounds_(bounds), arcs_(in.loops.size()) {}
 
   // Section colours go over the paths: on the curve a forward path is the band's own colour
   // anyway, reverse moves sit beside it, and however busy the cutting, the type of every
@@ -62,7 +74,15 @@ class MapPainter {
     return *a;
   }
 
+  // Whether item i of one of MapBounds' lists comes near this view (always without bounds).
+  bool may_show(std::vector<BBox> MapBounds::*list, size_t i) const;
+
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
+  // line() for a solid line with round caps: only its stretches near the view are stroked
+  // (and marked); the rest is far enough off the view that neither its ink nor its marks
+  // could show. Dashed lines and lines with arrows along them keep line(): their pattern
+  // runs from the line's start.
+  void solid_line(const Polyline& page, Rgb c, double width);
   // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
   void place_label(Point at, const std::string& s, Rgb c, double size);
   // Of candidate centres, the one hiding least ink whose w x h box lies inside the view and
@@ -96,6 +116,7 @@ class MapPainter {
   Xform t_;
   InkGrid& grid_;
   Rect view_;
+  const MapBounds* bounds_;
   std::vector<Rect> taken_;  // labels and badges placed, and keep-out boxes
   ReportPlacement* record_ = nullptr;
   std::vector<std::optional<LoopArc>> arcs_;  // by loop index, see arc()

@@ -23,3 +23,8 @@ endif()
 # Labels and order numbers never overlap, and the legend fits (from the drawing's own records).
 kerf_test(kerf_report_crowding_test SOURCES report_crowding_test.cpp
   DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic)
+
+# A view of part of the drawing skips what lies off it, and looks the same pixel for pixel.
+kerf_test(kerf_report_cull_test SOURCES report_cull_test.cpp
+  DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic
+       PkgConfig::CAIRO)
