@@ -68,7 +68,7 @@ Drawing read_dxf(const std::string& path, const ReadOptions& options) {
   check_tolerances(path, options.tol);
   const std::string text = read_text(path);
   const dxf::Scan scan = dxf::scan_groups(path, text);
-  const dxf::Entities entities = dxf::collect_entities(path, scan);
+  const dxf::Entities entities = dxf::collect_entities(path, text, scan);
 
   Drawing drawing;
   drawing.path = path;

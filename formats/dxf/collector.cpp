@@ -3,8 +3,15 @@
 #include <dxflib/dl_creationadapter.h>
 #include <dxflib/dl_dxf.h>
 
+#include <algorithm>
 #include <initializer_list>
+#include <istream>
+#include <locale>
+#include <sstream>
+#include <streambuf>
+#include <string_view>
 
+#include "formats/dxf/values.hpp"
 #include "formats/input_error.hpp"
 
 namespace kerf::formats::dxf {
@@ -20,9 +27,8 @@ class Collector : public DL_CreationAdapter {
   const std::optional<std::string>& mismatch() const { return mismatch_; }
   size_t groups0() const { return started_; }
 
-  void processCodeValuePair(unsigned int code, const std::string&) override {
-    if (code == 0) ++started_;
-  }
+  // Called before dxflib reads each group 0 (feed below).
+  void group0() { ++started_; }
   void setVariableInt(const std::string& key, int value, int) override {
     if (key == "$INSUNITS") insunits_ = value;
   }
@@ -110,13 +116,91 @@ class Collector : public DL_CreationAdapter {
   std::optional<std::string> mismatch_;
 };
 
+// The file's bytes as dxflib's input stream, without a copy. dxflib only reads through it
+// (istream::getline), so the get area may point into the const string.
+class TextBuf : public std::streambuf {
+ public:
+  explicit TextBuf(const std::string& text) {
+    char* b = const_cast<char*>(text.data());
+    setg(b, b, b + text.size());
+  }
+  void seek(size_t pos) { setg(eback(), eback() + pos, egptr()); }
+  size_t pos() const { return static_cast<size_t>(gptr() - eback()); }
+};
+
+// dxflib parses every number it stores through an istringstream, the largest part of its
+// time; the z coordinates of points 10-17 (groups 30-37) are read by nothing in kerf
+// (entities.hpp is plane geometry), so in entity sections they are not handed over. They
+// move no index of dxflib's (its vertex and control point arrays advance on group 10).
+bool unused_z(int code, Section s) {
+  return code >= 30 && code <= 37 && (s == Section::Entities || s == Section::Blocks);
+}
+
+size_t line_end(const std::string& text, size_t from) {
+  const size_t e = text.find('\n', from);
+  return e == std::string::npos ? text.size() : e;
+}
+
+// Hands dxflib the groups pass 1 checked, from the bytes in memory, one group per
+// readDxfGroups (which sets the group its handlers read): DL_Dxf::in(file) would read the file
+// again through fgets. The code is what dxflib's strtol makes of the line (0 for a line that
+// begins with a byte order mark). Stops after 0/EOF, as pass 1 does; what follows is blank.
+void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collector& collector) {
+  // DL_Dxf::in sets the start state (firstCall, no current entity); an empty stream gives it no group.
+  std::istringstream none;
+  dxf.in(none, &collector);
+  TextBuf buf(text);
+  std::istream in(&buf);
+  Section section = Section::None;
+  bool name_next = false;
+  size_t pos = 0, line = 1;
+  while (pos < text.size()) {
+    const size_t code_end = line_end(text, pos);
+    if (code_end == text.size()) break;
+    const size_t value_end = line_end(text, code_end + 1);
+    const size_t next = std::min(value_end + 1, text.size());
+    const int code = static_cast<int>(
+        parse_int(trim(std::string_view(text).substr(pos, code_end - pos))).value_or(0));
+    std::string_view value = std::string_view(text).substr(code_end + 1, value_end - code_end - 1);
+    while (!value.empty() && value.back() == '\r') value.remove_suffix(1);
+    if (!unused_z(code, section)) {
+      if (code == 0) collector.group0();
+      buf.seek(pos);
+      dxf.readDxfGroups(in, &collector);
+      if (buf.pos() != next)
+        throw InputError(file, "line " + std::to_string(line), "dxflib read this group differently");
+    }
+    pos = next;
+    line += 2;
+    if (code == 999) continue;  // a comment between SECTION and its name, as pass 1 allows
+    if (name_next && code == 2) section = section_of(value);
+    name_next = code == 0 && value == "SECTION";
+    if (code == 0 && value == "ENDSEC") section = Section::None;
+    if (code == 0 && value == "EOF") break;
+  }
+}
+
+// dxflib reads numbers with the global C++ locale, which DL_Dxf::in(file) sets to "C" for the
+// read; so does this, and puts the caller's back even when dxflib throws.
+class ClassicLocale {
+ public:
+  ClassicLocale() : old_(std::locale::global(std::locale::classic())) {}
+  ~ClassicLocale() { std::locale::global(old_); }
+  ClassicLocale(const ClassicLocale&) = delete;
+  ClassicLocale& operator=(const ClassicLocale&) = delete;
+
+ private:
+  std::locale old_;
+};
+
 }  // namespace
 
-Entities collect_entities(const std::string& file, const Scan& scan) {
+Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan) {
   Collector collector(scan.records);
   {
+    const ClassicLocale classic;
     DL_Dxf dxf;
-    if (!dxf.in(file, &collector)) throw InputError(file, "", "dxflib cannot open the file");
+    feed(file, text, dxf, collector);
   }
   if (collector.mismatch()) throw InputError(file, "", *collector.mismatch());
   if (collector.groups0() < scan.records.size())

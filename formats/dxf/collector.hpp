@@ -19,8 +19,8 @@ struct Entities {
   std::optional<int> insunits;    // the header's $INSUNITS
 };
 
-// Runs dxflib over `file`. Throws InputError when dxflib cannot open it, or when its entities
-// and `scan`'s records disagree.
-Entities collect_entities(const std::string& file, const Scan& scan);
+// Runs dxflib over `text`, the bytes of `file` that `scan` was made of. Throws InputError when
+// its entities and `scan`'s records disagree.
+Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan);
 
 }  // namespace kerf::formats::dxf

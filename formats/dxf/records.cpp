@@ -16,6 +16,16 @@ const char* section_name(Section s) {
   return "no";
 }
 
+Section section_of(std::string_view n) {
+  return n == "HEADER"     ? Section::Header
+         : n == "CLASSES"  ? Section::Classes
+         : n == "TABLES"   ? Section::Tables
+         : n == "BLOCKS"   ? Section::Blocks
+         : n == "ENTITIES" ? Section::Entities
+         : n == "OBJECTS"  ? Section::Objects
+                           : Section::Other;
+}
+
 std::string describe(const Record& r) {
   std::string s = r.type;
   if (!r.handle.empty()) s += " handle " + r.handle;

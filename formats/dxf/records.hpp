@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace kerf::formats::dxf {
@@ -16,6 +17,8 @@ enum class Section { None, Header, Classes, Tables, Blocks, Entities, Objects, O
 
 // "HEADER", ..., "another" for an unknown section, "no" for none.
 const char* section_name(Section s);
+// The section a SECTION's name (group 2) opens: Other for a name DXF does not define.
+Section section_of(std::string_view name);
 
 // One record per group 0 of the file, in file order (the same order dxflib sees).
 struct Record {

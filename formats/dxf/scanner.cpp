@@ -1,5 +1,6 @@
 #include "formats/dxf/scanner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -20,6 +21,10 @@ constexpr size_t kMaxLineLength = 1000;
 // scan and dxflib a few hundred bytes, so 2·10^6 stays under a gigabyte, far above the drawings
 // people cut (tests/formats/limits_test.cpp).
 constexpr size_t kMaxRecords = 2'000'000;
+// Records are reserved for at most one per this many lines (a LINE of the bench's sheets takes
+// 16, AutoCAD's 24), so the records of a drawing are not moved and faulted in again as the
+// vector grows (docs/performance.md, Reading). Files with shorter records grow it as before.
+constexpr size_t kLinesPerRecordGuess = 12;
 
 class Scanner {
  public:
@@ -31,6 +36,8 @@ class Scanner {
     if (text_.empty()) throw InputError(file_, "", "the file is empty");
     // A UTF-8 byte order mark is harmless before "0"; dxflib reads it as group 0.
     if (text_.rfind("\xEF\xBB\xBF", 0) == 0) pos_ = 3;
+    const auto lines = static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n'));
+    scan_.records.reserve(std::min(lines / kLinesPerRecordGuess + 1, kMaxRecords));
 
     std::string_view code_line, value_line;
     bool first = true;
@@ -118,14 +125,7 @@ class Scanner {
     if (code == 999) return;
     if (expect_section_name_) {
       if (code != 2) fail_line(line, "SECTION without a name (group 2)");
-      const std::string n(value);
-      section_ = n == "HEADER"     ? Section::Header
-                 : n == "CLASSES"  ? Section::Classes
-                 : n == "TABLES"   ? Section::Tables
-                 : n == "BLOCKS"   ? Section::Blocks
-                 : n == "ENTITIES" ? Section::Entities
-                 : n == "OBJECTS"  ? Section::Objects
-                                   : Section::Other;
+      section_ = section_of(value);
       if (section_ == Section::Entities) scan_.has_entities = true;
       expect_section_name_ = false;
       return;
