@@ -18,4 +18,5 @@ kerf_library(kerf_view
   SOURCES view_plan.cpp decimate.cpp run_log.cpp view_data.cpp view_json.cpp view_html.cpp
           ${KERF_VIEW_ASSETS}
   PUBLIC_DEPS kerf_format_trajectory kerf_format_run_log kerf_format_base kerf_format_atomic
-  PRIVATE_DEPS kerf_diff nlohmann_json::nlohmann_json kerf_plan_json_read)
+              kerf_plan_json_read
+  PRIVATE_DEPS kerf_diff nlohmann_json::nlohmann_json)

@@ -172,12 +172,7 @@ ViewInput make_view_input(ViewPlan plan, const std::optional<formats::Trajectory
 ViewInput read_view_input(const std::string& plan_json_path, const std::optional<std::string>& run_log_path,
                           const DecimateSettings& settings) {
   ViewPlan plan = read_view_plan(plan_json_path);
-  std::string traj_path = plan_json_path;
-  const std::string suffix = ".plan.json";
-  if (traj_path.size() > suffix.size() && traj_path.compare(traj_path.size() - suffix.size(), suffix.size(), suffix) == 0)
-    traj_path = traj_path.substr(0, traj_path.size() - suffix.size()) + ".traj.csv";
-  else
-    traj_path = std::filesystem::path(traj_path).replace_extension(".traj.csv").string();
+  const std::string traj_path = exporters::plan_file_beside(plan_json_path, ".traj.csv");
   std::optional<formats::Trajectory> traj;
   std::vector<std::string> warnings;
   if (std::filesystem::exists(traj_path)) {

@@ -54,7 +54,7 @@ std::string base_name(const std::string& path) {
 
 std::string render_view(const ViewInput& in) {
   std::string html = page::kHtml;
-  const std::string source = in.plan.source_file.empty() ? "plan" : base_name(in.plan.source_file);
+  const std::string source = in.plan.file.source_file.empty() ? "plan" : base_name(in.plan.file.source_file);
   replace_once(html, kTitleMark, html_escape("kerf view: " + source));
   replace_once(html, kStyleMark, page::kCss);
   replace_once(html, kDataMark, script_safe(view_data_json(in)));

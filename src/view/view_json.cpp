@@ -42,23 +42,24 @@ json palette_json() {
 }
 
 json summary_json(const ViewInput& in) {
-  const ViewPlan& p = in.plan;
-  return {{"source", p.source_file}, {"units", p.units}, {"tool", p.tool}, {"kerf_version", p.kerf_version},
-          {"rmin", p.rmin}, {"feed", p.feed}, {"kerf", p.kerf}, {"cutting", mm(p.cutting)},
-          {"reversing", mm(p.reversing)}, {"link", mm(p.link)}, {"total", mm(p.total)},
-          {"duration", rounded(p.duration, kPerSecond)}, {"complete", p.complete},
+  const exporters::PlanFile& f = in.plan.file;
+  return {{"source", f.source_file}, {"units", f.units}, {"tool", f.tool}, {"kerf_version", f.kerf_version},
+          {"rmin", f.rmin}, {"feed", f.feed}, {"kerf", f.kerf}, {"cutting", mm(f.cutting)},
+          {"reversing", mm(f.reversing)}, {"link", mm(f.link)}, {"total", mm(in.plan.total())},
+          {"duration", rounded(f.duration, kPerSecond)}, {"complete", in.plan.complete()},
           {"rows", in.trajectory_rows}, {"rows_shown", in.rows.size()}};
 }
 
 json plan_json(const ViewPlan& p) {
   json j;
   j["loops"] = json::array();
-  for (const ViewLoop& l : p.loops) j["loops"].push_back({{"part", l.part}, {"hole", l.hole}, {"pts", flat(l.points)}});
+  for (const exporters::PlanFileLoop& l : p.file.loops)
+    j["loops"].push_back({{"part", l.part}, {"hole", l.hole}, {"pts", flat(l.points)}});
   j["closure"] = json::array();
-  for (const Polyline& c : p.closure) j["closure"].push_back(flat(c));
+  for (const Polyline& c : p.file.closure) j["closure"].push_back(flat(c));
   j["sections"] = json::array();
   for (const ViewSection& s : p.sections)
-    j["sections"].push_back({{"id", s.id}, {"loop", s.loop}, {"type", std::string(1, static_cast<char>(s.type))},
+    j["sections"].push_back({{"id", s.id}, {"loop", s.loop}, {"type", std::string(1, s.type)},
                              {"s0", mm(s.s0)}, {"s1", mm(s.s1)}, {"length", mm(s.length)}, {"order", s.order},
                              {"direction", s.direction}, {"time", rounded(s.time, kPerSecond)}, {"pts", flat(s.points)}});
   j["links"] = json::array();
@@ -67,12 +68,12 @@ json plan_json(const ViewPlan& p) {
                           {"length", mm(l.length)}, {"t0", rounded(l.t0, kPerSecond)},
                           {"t1", rounded(l.t1, kPerSecond)}, {"pts", flat(l.points)}});
   j["unreachable"] = json::array();
-  for (const ViewUnreachable& u : p.unreachable)
+  for (const exporters::PlanFileUnreachable& u : p.file.unreachable)
     j["unreachable"].push_back({{"loop", u.loop}, {"s0", mm(u.s0)}, {"s1", mm(u.s1)}, {"length", mm(u.length)},
                                 {"reason", u.reason}, {"pilot_hole", u.pilot_hole ? point(*u.pilot_hole) : json()},
                                 {"relief_cut", flat(u.relief_cut)}, {"pts", flat(u.points)}});
   j["pilot_holes"] = json::array();
-  for (const ViewPilotHole& h : p.pilot_holes)
+  for (const exporters::PlanFilePilotHole& h : p.file.pilot_holes)
     j["pilot_holes"].push_back({{"loop", h.loop}, {"at", point(h.at)}, {"blade", h.blade ? point(*h.blade) : json()}});
   return j;
 }
@@ -129,7 +130,8 @@ std::string view_data_json(const ViewInput& in) {
   j["format"] = "kerf-view";
   j["version"] = 1;
   j["summary"] = summary_json(in);
-  json warnings = in.plan.warnings;
+  json warnings = in.plan.file.warnings;
+  for (const std::string& w : in.plan.warnings) warnings.push_back(w);
   for (const std::string& w : in.warnings) warnings.push_back(w);
   j["warnings"] = warnings;
   j["palette"] = palette_json();

@@ -1,77 +1,42 @@
-// What the viewer shows of a plan (docs/report.md, "Viewer"): plan.json read into plain value
-// types, with each section's stretch of its loop already cut out as a polyline. It reads
-// kerf's own file only: no planner, no CGAL, nothing is planned again.
+// What the viewer shows of a plan (docs/report.md, "Viewer"): plan.json as its one reader
+// (exporters/plan_json_read.hpp) gives it, with each section's stretch of its loop already cut
+// out as a polyline. It reads kerf's own file only: no planner, no CGAL, nothing is planned
+// again. The page's data block names its own fields (view_json.cpp), so it does not follow the
+// reader's structs.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "exporters/plan_json_read.hpp"
+
 namespace kerf::view {
 
-struct Xy {
-  double x = 0.0, y = 0.0;  // mm
-};
-using Polyline = std::vector<Xy>;
+using Xy = exporters::PlanXy;            // mm
+using Polyline = exporters::PlanXyLine;
 
-// A section type or a stretch of the blade's path; the letters are those of plan.json and the
-// trajectory's `kind` column.
-enum class PathKind : char { Outside = 'O', Convex = 'C', Interior = 'I', SawTooth = 'S', Link = 'L' };
-
-struct ViewLoop {
-  Polyline points;  // closed (first point not repeated), as the Outline orients it
-  int part = -1;
-  bool hole = false;
+// A section as read (its type is plan.json's letter, as in the trajectory's `kind` column),
+// with what the page adds to it.
+struct ViewSection : exporters::PlanFileSection {
+  double time = 0.0;  // s of trajectory rows on this section
+  Polyline points;    // the stretch of the loop it covers
 };
 
-struct ViewSection {
-  int id = 0, loop = 0;
-  PathKind type = PathKind::Outside;
-  double s0 = 0.0, s1 = 0.0, length = 0.0;  // mm of arc length on the loop; s1 < s0 wraps
-  int order = -1;                           // cutting order, -1 never cut
-  int direction = 0;                        // +1 along the loop, -1 against, 0 not followed
-  double time = 0.0;                        // s of trajectory rows on this section
-  Polyline points;                          // the stretch of the loop it covers
-};
-
-struct ViewLink {
-  int id = 0;
-  std::string kind;  // plan.json's word: direct, dubins, double_dubins, search, travel
-  int from_section = -1, to_section = -1;
-  double length = 0.0;  // mm
-  // Filled from the trajectory's link rows (empty when no rows match it); t0 < 0: no rows.
+// A link as read, with its path from the trajectory's link rows (empty when no rows match it;
+// t0 < 0: no rows).
+struct ViewLink : exporters::PlanFileLink {
   Polyline points;
   double t0 = -1.0, t1 = -1.0;  // s
 };
 
-struct ViewUnreachable {
-  int loop = 0;
-  double s0 = 0.0, s1 = 0.0, length = 0.0;  // mm
-  Polyline points;
-  std::optional<Xy> pilot_hole;  // proposed remedy
-  Polyline relief_cut;           // proposed remedy
-  std::string reason;
-};
-
-struct ViewPilotHole {
-  int loop = 0;
-  Xy at;                    // centre
-  std::optional<Xy> blade;  // where the blade goes in
-};
-
 struct ViewPlan {
-  std::string source_file, units, tool, kerf_version;
-  double rmin = 0.0, feed = 0.0, kerf = 0.0;                        // mm, mm/s, mm
-  double cutting = 0.0, reversing = 0.0, link = 0.0, total = 0.0;  // mm of blade travel
-  double duration = 0.0;                                            // s
-  bool complete = true;
-  std::vector<std::string> warnings;
-  std::vector<ViewLoop> loops;
-  std::vector<Polyline> closure;
-  std::vector<ViewSection> sections;
-  std::vector<ViewLink> links;
-  std::vector<ViewUnreachable> unreachable;
-  std::vector<ViewPilotHole> pilot_holes;
+  exporters::PlanFile file;           // as read, but with no loops when it has no geometry
+  std::vector<ViewSection> sections;  // file.sections one for one, extended
+  std::vector<ViewLink> links;        // file.links one for one, extended
+  std::vector<std::string> warnings;  // the viewer's about the file (after the file's own)
+
+  double total() const { return file.total.value_or(file.cutting + file.reversing + file.link); }  // mm
+  bool complete() const { return file.unreachable.empty(); }
 };
 
 // Parses plan.json text (`where` names it in errors, e.g. its path). A plan without

@@ -18,18 +18,19 @@ constexpr double kDt = 0.05;   // s, the planner's default row interval
 // several times at a varying speed, with a dwell and a reversal every few hundred rows.
 kerf::view::ViewInput synthetic_input() {
   kerf::view::ViewPlan plan;
-  plan.source_file = "synthetic";
-  plan.rmin = 127.0;
-  kerf::view::ViewLoop loop;
+  plan.file.source_file = "synthetic";
+  plan.file.rmin = 127.0;
+  plan.file.has_geometry = true;
+  kerf::exporters::PlanFileLoop loop;
   for (int i = 0; i < 400; ++i) {
     const double a = 2 * M_PI * i / 400;
     loop.points.push_back({600 * std::cos(a) + 0.0, 300 * std::sin(a)});
   }
-  plan.loops.push_back(loop);
+  plan.file.loops.push_back(loop);
   for (int k = 0; k < 8; ++k) {
     kerf::view::ViewSection s;
     s.id = k, s.loop = 0, s.order = k, s.direction = 1;
-    s.type = k % 2 ? kerf::view::PathKind::Convex : kerf::view::PathKind::Outside;
+    s.type = k % 2 ? 'C' : 'O';
     s.s0 = 350.0 * k, s.s1 = 350.0 * (k + 1), s.length = 350.0;
     s.points = kerf::view::loop_stretch(loop.points, s.s0, s.s1, s.length);
     plan.sections.push_back(s);

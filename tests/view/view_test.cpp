@@ -155,10 +155,10 @@ TEST(ViewPlan, LoopStretchFollowsTheLoopAndWraps) {
 TEST(ViewPlan, ReadsSectionsWithTheirStretch) {
   const kv::ViewPlan p = kv::parse_view_plan(square_plan_json(), "square.plan.json");
   ASSERT_EQ(p.sections.size(), 2u);
-  EXPECT_EQ(p.sections[1].type, kv::PathKind::Convex);
+  EXPECT_EQ(p.sections[1].type, 'C');
   EXPECT_NEAR(p.sections[0].points.front().x, 50, 1e-9);
   EXPECT_EQ(p.links.size(), 3u);
-  EXPECT_TRUE(p.complete);
+  EXPECT_TRUE(p.complete());
 }
 
 TEST(ViewPlan, BadInputNamesTheFileAndTheEntity) {
