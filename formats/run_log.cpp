@@ -29,6 +29,20 @@ enum RunColumn : size_t { kRunT = 0, kRunXRef = 1, kRunYRef = 2, kRunThetaRef = 
                           kRunTheta = 6, kRunUlFf = 7, kRunUrFf = 8, kRunUl = 9, kRunUr = 10,
                           kRunCrossTrack = 11, kRunSolve = 12, kRunStatus = 13 };
 
+// The run log's number columns a LogRow keeps, in the order they are checked.
+struct RunNumber {
+  double LogRow::*field;
+  RunColumn column;
+  const char* name;
+};
+constexpr RunNumber kRunNumbers[] = {
+    {&LogRow::x, kRunX, "x"},           {&LogRow::y, kRunY, "y"},
+    {&LogRow::theta, kRunTheta, "theta"}, {&LogRow::ul_ff, kRunUlFf, "ul_ff"},
+    {&LogRow::ur_ff, kRunUrFf, "ur_ff"}, {&LogRow::ul_cmd, kRunUl, "ul"},
+    {&LogRow::ur_cmd, kRunUr, "ur"},     {&LogRow::solve_ms, kRunSolve, "solve_ms"},
+    {&LogRow::x_ref, kRunXRef, "x_ref"}, {&LogRow::y_ref, kRunYRef, "y_ref"},
+    {&LogRow::theta_ref, kRunThetaRef, "theta_ref"}, {&LogRow::cross_track, kRunCrossTrack, "cross_track"}};
+
 bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
 std::string shown(std::string_view s) {
@@ -221,18 +235,7 @@ class Reader {
 
   LogRow run_row() const {
     LogRow r;
-    r.x = number(kRunX, true, "x");
-    r.y = number(kRunY, true, "y");
-    r.theta = number(kRunTheta, true, "theta");
-    r.ul_ff = number(kRunUlFf, true, "ul_ff");
-    r.ur_ff = number(kRunUrFf, true, "ur_ff");
-    r.ul_cmd = number(kRunUl, true, "ul");
-    r.ur_cmd = number(kRunUr, true, "ur");
-    r.solve_ms = number(kRunSolve, true, "solve_ms");
-    r.x_ref = number(kRunXRef, true, "x_ref");
-    r.y_ref = number(kRunYRef, true, "y_ref");
-    r.theta_ref = number(kRunThetaRef, true, "theta_ref");
-    r.cross_track = number(kRunCrossTrack, true, "cross_track");
+    for (const RunNumber& c : kRunNumbers) r.*c.field = number(c.column, true, c.name);
     if (columns_.progress) r.progress = number(*columns_.progress, true, "progress");
     const auto status = parse_status(fields_[kRunStatus]);
     if (!status) fail(source_.number(), "unknown status " + shown(fields_[kRunStatus]));

@@ -249,6 +249,16 @@ std::string meta_json(const TrajectoryMeta& m) {
   return j.dump();
 }
 
+// The leading number columns, each with the decimals it is written with.
+struct FixedColumn {
+  double TrajectoryRow::*field;
+  const char* name;
+  int decimals;
+};
+constexpr FixedColumn kFixedColumns[] = {{&TrajectoryRow::t, "t", 6},     {&TrajectoryRow::x, "x", 6},
+                                         {&TrajectoryRow::y, "y", 6},     {&TrajectoryRow::theta, "theta", 9},
+                                         {&TrajectoryRow::v, "v", 6},     {&TrajectoryRow::kappa, "kappa", 10}};
+
 std::string render(const Trajectory& tr) {
   std::string out;
   out.reserve(128 + tr.rows.size() * 96);
@@ -256,12 +266,7 @@ std::string render(const Trajectory& tr) {
   out.append(kTrajectoryHeader).append("\n");
   for (size_t i = 0; i < tr.rows.size(); ++i) {
     const TrajectoryRow& r = tr.rows[i];
-    require_finite(r.t, "t", i);
-    require_finite(r.x, "x", i);
-    require_finite(r.y, "y", i);
-    require_finite(r.theta, "theta", i);
-    require_finite(r.v, "v", i);
-    require_finite(r.kappa, "kappa", i);
+    for (const FixedColumn& c : kFixedColumns) require_finite(r.*c.field, c.name, i);
     if (r.dir < -1 || r.dir > 1)
       throw std::invalid_argument("trajectory row " + std::to_string(i) + ": dir must be -1, 0 or 1");
     if (r.cut < 0) throw std::invalid_argument("trajectory row " + std::to_string(i) + ": cut must be 0 or more");
@@ -269,24 +274,14 @@ std::string render(const Trajectory& tr) {
       throw std::invalid_argument("trajectory row " + std::to_string(i) + ": section must be -1 or more");
     if (r.kind == '\0' || std::string_view("OCISL").find(r.kind) == std::string_view::npos)
       throw std::invalid_argument("trajectory row " + std::to_string(i) + ": kind must be one of O C I S L");
-    append_fixed(out, r.t, 6);
-    out.push_back(',');
-    append_fixed(out, r.x, 6);
-    out.push_back(',');
-    append_fixed(out, r.y, 6);
-    out.push_back(',');
-    append_fixed(out, r.theta, 9);
-    out.push_back(',');
-    append_fixed(out, r.v, 6);
-    out.push_back(',');
-    append_fixed(out, r.kappa, 10);
-    out.push_back(',');
-    append_int(out, r.dir);
-    out.push_back(',');
-    append_int(out, r.cut);
-    out.push_back(',');
-    append_int(out, r.section);
-    out.push_back(',');
+    for (const FixedColumn& c : kFixedColumns) {
+      append_fixed(out, r.*c.field, c.decimals);
+      out.push_back(',');
+    }
+    for (int TrajectoryRow::*field : {&TrajectoryRow::dir, &TrajectoryRow::cut, &TrajectoryRow::section}) {
+      append_int(out, r.*field);
+      out.push_back(',');
+    }
     out.push_back(r.kind);
     out.push_back('\n');
   }
