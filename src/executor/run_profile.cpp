@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
-#include <initializer_list>
 #include <string_view>
+#include <utility>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "formats/input_error.hpp"
@@ -15,6 +16,9 @@ namespace {
 
 using formats::InputError;
 
+template <class S, class Keys>
+void read_table(const std::string& path, const toml::table& t, const std::string& name, S& s, Keys keys);
+
 // Reads one table strictly: every key must be claimed, every value checked.
 class TableReader {
  public:
@@ -22,7 +26,7 @@ class TableReader {
       : path_(path), table_(table), name_(std::move(name)) {}
 
   // Call after reading: any key nobody asked for is an error.
-  void only(std::initializer_list<std::string_view> keys) const {
+  void only(const std::vector<std::string_view>& keys) const {
     for (const auto& [k, node] : table_) {
       if (std::find(keys.begin(), keys.end(), k.str()) == keys.end())
         throw InputError(path_, where(node, std::string(k.str())),
@@ -69,6 +73,28 @@ class TableReader {
     return *v;
   }
 
+  // One of names' words, given as the value it names.
+  template <class T, size_t N>
+  void choice(const char* key, T& out, const std::pair<const char*, T> (&names)[N]) const {
+    const auto word = text(key);
+    if (!word) return;
+    std::string alternatives;
+    for (size_t i = 0; i < N; ++i) {
+      if (*word == names[i].first) {
+        out = names[i].second;
+        return;
+      }
+      alternatives += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + ('"' + std::string(names[i].first) + '"');
+    }
+    throw InputError(path_, where(*table_.get(key), key), "must be " + alternatives);
+  }
+
+  // A sub-table, read by `keys` as a table of its own.
+  template <class T, class Keys>
+  void table(const char* key, T& out, Keys keys) const {
+    if (const toml::table* t = sub(key)) read_table(path_, *t, name_ + "." + key, out, keys);
+  }
+
   const toml::table* sub(const char* key) const {
     const toml::node* n = table_.get(key);
     if (!n) return nullptr;
@@ -95,74 +121,95 @@ class TableReader {
 constexpr double kInf = INFINITY;
 // Baud rates termios can set and an Open Interface robot speaks.
 constexpr int kBauds[] = {300, 600, 1200, 2400, 4800, 9600, 14400, 19200, 28800, 38400, 57600, 115200};
+constexpr std::pair<const char*, OiMode> kModes[] = {{"safe", OiMode::Safe}, {"full", OiMode::Full}};
+
+// Every key of the executor's tables, named once with its range: `v` is a TableReader (it
+// reads `s` from the file), a Describer (it lists `s`, const) or a KeyList (it only gathers
+// the names, for TableReader::only). Checks that join two keys are the reader's, after.
+template <class V, class S>
+void link_keys(V& v, S& s) {
+  v.integer("baud", s.baud, 300, 115200);
+  v.choice("mode", s.mode, kModes);
+  v.flag("sensors", s.sensors);
+  v.number("silent_after", s.silent_after, 0.0, kInf, true);
+  v.number("write_timeout", s.write_timeout, 0.0, kInf, true);
+  v.number("startup_grace", s.startup_grace, 0.0, kInf);
+}
+
+template <class V, class S>
+void pose_keys(V& v, S& s) {
+  v.integer("port", s.port, 1, 65535);
+  v.number("stale_after", s.stale_after, 0.0, kInf, true);
+  v.number("jump_mm", s.jump_mm, 0.0, kInf, true);
+  v.number("jump_rad", s.jump_rad, 0.0, kInf, true);
+  v.number("min_quality", s.min_quality, 0.0, 1.0);
+  v.number("latency", s.latency, 0.0, kInf);
+}
+
+template <class V, class S>
+void calibration_keys(V& v, S& s) {
+  v.number("left_gain", s.left_gain, 0.0, kInf, true);
+  v.number("right_gain", s.right_gain, 0.0, kInf, true);
+  v.number("left_offset", s.left_offset, -kInf, kInf);
+  v.number("right_offset", s.right_offset, -kInf, kInf);
+  v.number("dead_band", s.dead_band, 0.0, 500.0);
+  v.flag("adapt", s.adapt);
+}
+
+template <class V, class S>
+void control_keys(V& v, S& s) {
+  v.integer("horizon", s.horizon, 1, 200);
+  v.number("step", s.step, 0.0, 1.0, true);
+  v.number("weight_cross_track", s.weights.cross_track, 0.0, kInf);
+  v.number("weight_along_track", s.weights.along_track, 0.0, kInf);
+  v.number("weight_heading", s.weights.heading, 0.0, kInf);
+  v.number("weight_input", s.weights.input, 0.0, kInf, true);
+  v.number("weight_rate", s.weights.rate, 0.0, kInf);
+  v.integer("max_iterations", s.max_iterations, 1, 1000);
+  v.number("abort_cross_track", s.abort_cross_track, 0.0, kInf, true);
+  v.number("command_latency", s.command_latency, 0.0, kInf);
+  v.number("watchdog_after", s.watchdog_after, 0.0, kInf, true);
+  v.number("lag_full_rate", s.lag_full_rate, 0.0, kInf);
+  v.number("lag_zero_rate", s.lag_zero_rate, 0.0, kInf, true);
+  v.number("settle_speed", s.settle_speed, 0.0, kInf, true);
+  v.number("settle_timeout", s.settle_timeout, 0.0, kInf);
+  v.flag("prearm_reversals", s.prearm_reversals);
+  v.number("prearm_max_speed", s.prearm_max_speed, 0.0, 500.0, true);
+  v.number("resume_distance", s.resume_distance, 0.0, kInf, true);
+  v.number("resume_heading", s.resume_heading, 0.0, kInf, true);
+  v.table("calibration", s.calibration, [](auto& sub, auto& c) { calibration_keys(sub, c); });
+}
+
+// The names a table's keys function claims.
+struct KeyList {
+  std::vector<std::string_view> names;
+  void integer(const char* key, const auto&...) { names.push_back(key); }
+  void number(const char* key, const auto&...) { names.push_back(key); }
+  void flag(const char* key, const auto&...) { names.push_back(key); }
+  void choice(const char* key, const auto&...) { names.push_back(key); }
+  void table(const char* key, const auto&...) { names.push_back(key); }
+};
+
+template <class S, class Keys>
+void read_table(const std::string& path, const toml::table& t, const std::string& name, S& s, Keys keys) {
+  KeyList list;
+  keys(list, s);
+  TableReader r(path, t, name);
+  r.only(list.names);
+  keys(r, s);
+}
 
 void read_link(const std::string& path, const toml::table& t, LinkSettings& link) {
-  TableReader r(path, t, "link");
-  r.only({"baud", "mode", "sensors", "silent_after", "write_timeout", "startup_grace"});
-  r.integer("baud", link.baud, 300, 115200);
+  read_table(path, t, "link", link, [](auto& v, auto& s) { link_keys(v, s); });
   if (std::find(std::begin(kBauds), std::end(kBauds), link.baud) == std::end(kBauds))
-    throw InputError(path, r.where(*t.get("baud"), "baud"), "not a baud rate the Open Interface speaks");
-  if (const auto mode = r.text("mode")) {
-    if (*mode == "safe") link.mode = OiMode::Safe;
-    else if (*mode == "full") link.mode = OiMode::Full;
-    else throw InputError(path, r.where(*t.get("mode"), "mode"), "must be \"safe\" or \"full\"");
-  }
-  r.flag("sensors", link.sensors);
-  r.number("silent_after", link.silent_after, 0.0, kInf, true);
-  r.number("write_timeout", link.write_timeout, 0.0, kInf, true);
-  r.number("startup_grace", link.startup_grace, 0.0, kInf);
-}
-
-void read_pose(const std::string& path, const toml::table& t, PoseSettings& pose) {
-  TableReader r(path, t, "pose");
-  r.only({"port", "stale_after", "jump_mm", "jump_rad", "min_quality", "latency"});
-  r.integer("port", pose.port, 1, 65535);
-  r.number("stale_after", pose.stale_after, 0.0, kInf, true);
-  r.number("jump_mm", pose.jump_mm, 0.0, kInf, true);
-  r.number("jump_rad", pose.jump_rad, 0.0, kInf, true);
-  r.number("min_quality", pose.min_quality, 0.0, 1.0);
-  r.number("latency", pose.latency, 0.0, kInf);
-}
-
-void read_calibration(const std::string& path, const toml::table& t, WheelCalibrationSettings& c) {
-  TableReader r(path, t, "control.calibration");
-  r.only({"left_gain", "right_gain", "left_offset", "right_offset", "dead_band", "adapt"});
-  r.number("left_gain", c.left_gain, 0.0, kInf, true);
-  r.number("right_gain", c.right_gain, 0.0, kInf, true);
-  r.number("left_offset", c.left_offset, -kInf, kInf);
-  r.number("right_offset", c.right_offset, -kInf, kInf);
-  r.number("dead_band", c.dead_band, 0.0, 500.0);
-  r.flag("adapt", c.adapt);
+    throw InputError(path, TableReader(path, t, "link").where(*t.get("baud"), "baud"),
+                     "not a baud rate the Open Interface speaks");
 }
 
 void read_control(const std::string& path, const toml::table& t, ControlSettings& c) {
-  TableReader r(path, t, "control");
-  r.only({"horizon", "step", "weight_cross_track", "weight_along_track", "weight_heading",
-          "weight_input", "weight_rate", "max_iterations", "abort_cross_track", "command_latency",
-          "watchdog_after", "lag_full_rate", "lag_zero_rate", "settle_speed", "settle_timeout", "prearm_reversals", "prearm_max_speed",
-          "resume_distance", "resume_heading", "calibration"});
-  r.integer("horizon", c.horizon, 1, 200);
-  r.number("step", c.step, 0.0, 1.0, true);
-  r.number("weight_cross_track", c.weights.cross_track, 0.0, kInf);
-  r.number("weight_along_track", c.weights.along_track, 0.0, kInf);
-  r.number("weight_heading", c.weights.heading, 0.0, kInf);
-  r.number("weight_input", c.weights.input, 0.0, kInf, true);
-  r.number("weight_rate", c.weights.rate, 0.0, kInf);
-  r.integer("max_iterations", c.max_iterations, 1, 1000);
-  r.number("abort_cross_track", c.abort_cross_track, 0.0, kInf, true);
-  r.number("command_latency", c.command_latency, 0.0, kInf);
-  r.number("watchdog_after", c.watchdog_after, 0.0, kInf, true);
-  r.number("lag_full_rate", c.lag_full_rate, 0.0, kInf);
-  r.number("lag_zero_rate", c.lag_zero_rate, 0.0, kInf, true);
+  read_table(path, t, "control", c, [](auto& v, auto& s) { control_keys(v, s); });
   if (c.lag_zero_rate <= c.lag_full_rate)
     throw InputError(path, "[control]", "lag_zero_rate must be larger than lag_full_rate");
-  r.number("settle_speed", c.settle_speed, 0.0, kInf, true);
-  r.number("settle_timeout", c.settle_timeout, 0.0, kInf);
-  r.flag("prearm_reversals", c.prearm_reversals);
-  r.number("prearm_max_speed", c.prearm_max_speed, 0.0, 500.0, true);
-  r.number("resume_distance", c.resume_distance, 0.0, kInf, true);
-  r.number("resume_heading", c.resume_heading, 0.0, kInf, true);
-  if (const toml::table* cal = r.sub("calibration")) read_calibration(path, *cal, c.calibration);
   if (c.watchdog_after < c.step)
     throw InputError(path, "[control]", "watchdog_after must be at least one step");
 }
@@ -196,7 +243,7 @@ RunProfile read_run_profile(const std::string& path) {
     if (!t && (key == "link" || key == "pose" || key == "control"))
       throw InputError(path, line + " (" + key + ")", "must be a table");
     if (key == "link") read_link(path, *t, p.link);
-    else if (key == "pose") read_pose(path, *t, p.pose);
+    else if (key == "pose") read_table(path, *t, "pose", p.pose, [](auto& v, auto& s) { pose_keys(v, s); });
     else if (key == "control") read_control(path, *t, p.control);
     else throw InputError(path, line, "unknown table or key " + key);
   }
@@ -207,57 +254,53 @@ RunProfile read_run_profile(const std::string& path) {
 
 namespace kerf::executor {
 
-std::vector<std::string> describe(const RunProfile& p) {
-  std::vector<std::string> out;
-  auto num = [&out](const std::string& key, double v) {
+namespace {
+
+// Lists every key as "table.key value", in the order the keys functions name them.
+class Describer {
+ public:
+  Describer(std::vector<std::string>& out, std::string table) : out_(out), table_(std::move(table)) {}
+
+  void integer(const char* key, int v, const auto&... /*range*/) { line(key, std::to_string(v)); }
+  void number(const char* key, double v, const auto&... /*range*/) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g", v);
-    out.push_back(key + " " + buf);
-  };
-  auto flag = [&out](const std::string& key, bool v) { out.push_back(key + (v ? " true" : " false")); };
-  out.push_back("profile " + p.source);
-  out.push_back("robot.name " + p.robot.name);
-  num("robot.wheel_base", p.robot.wheel_base);
-  num("robot.wheel_max", p.robot.wheel_max);
-  num("robot.reversal_dwell.slow_below", p.robot.reversal_dwell.slow_below);
-  num("robot.reversal_dwell.slow", p.robot.reversal_dwell.slow);
-  num("robot.reversal_dwell.intercept", p.robot.reversal_dwell.intercept);
-  num("robot.reversal_dwell.slope", p.robot.reversal_dwell.slope);
-  num("link.baud", p.link.baud);
-  out.push_back(std::string("link.mode ") + (p.link.mode == OiMode::Full ? "full" : "safe"));
-  flag("link.sensors", p.link.sensors);
-  num("link.silent_after", p.link.silent_after);
-  num("link.write_timeout", p.link.write_timeout);
-  num("pose.port", p.pose.port);
-  num("pose.stale_after", p.pose.stale_after);
-  num("pose.jump_mm", p.pose.jump_mm);
-  num("pose.jump_rad", p.pose.jump_rad);
-  num("pose.min_quality", p.pose.min_quality);
-  num("pose.latency", p.pose.latency);
-  const ControlSettings& c = p.control;
-  num("control.horizon", c.horizon);
-  num("control.step", c.step);
-  num("control.weight_cross_track", c.weights.cross_track);
-  num("control.weight_along_track", c.weights.along_track);
-  num("control.weight_heading", c.weights.heading);
-  num("control.weight_input", c.weights.input);
-  num("control.weight_rate", c.weights.rate);
-  num("control.max_iterations", c.max_iterations);
-  num("control.abort_cross_track", c.abort_cross_track);
-  num("control.command_latency", c.command_latency);
-  num("control.watchdog_after", c.watchdog_after);
-  num("control.lag_full_rate", c.lag_full_rate);
-  num("control.lag_zero_rate", c.lag_zero_rate);
-  num("control.settle_speed", c.settle_speed);
-  num("control.settle_timeout", c.settle_timeout);
-  flag("control.prearm_reversals", c.prearm_reversals);
-  num("control.prearm_max_speed", c.prearm_max_speed);
-  num("control.calibration.left_gain", c.calibration.left_gain);
-  num("control.calibration.right_gain", c.calibration.right_gain);
-  num("control.calibration.left_offset", c.calibration.left_offset);
-  num("control.calibration.right_offset", c.calibration.right_offset);
-  num("control.calibration.dead_band", c.calibration.dead_band);
-  flag("control.calibration.adapt", c.calibration.adapt);
+    line(key, buf);
+  }
+  void flag(const char* key, bool v) { line(key, v ? "true" : "false"); }
+  template <class T, class Names>
+  void choice(const char* key, T v, const Names& names) {
+    for (const auto& [name, value] : names)
+      if (value == v) line(key, name);
+  }
+  template <class T, class Keys>
+  void table(const char* key, const T& s, Keys keys) {
+    Describer sub(out_, table_ + "." + key);
+    keys(sub, s);
+  }
+
+ private:
+  void line(const char* key, const std::string& value) { out_.push_back(table_ + "." + key + " " + value); }
+  std::vector<std::string>& out_;
+  std::string table_;
+};
+
+}  // namespace
+
+std::vector<std::string> describe(const RunProfile& p) {
+  std::vector<std::string> out{"profile " + p.source, "robot.name " + p.robot.name};
+  Describer robot(out, "robot");
+  robot.number("wheel_base", p.robot.wheel_base);
+  robot.number("wheel_max", p.robot.wheel_max);
+  Describer dwell(out, "robot.reversal_dwell");
+  dwell.number("slow_below", p.robot.reversal_dwell.slow_below);
+  dwell.number("slow", p.robot.reversal_dwell.slow);
+  dwell.number("intercept", p.robot.reversal_dwell.intercept);
+  dwell.number("slope", p.robot.reversal_dwell.slope);
+  Describer link(out, "link"), pose(out, "pose"), control(out, "control");
+  link_keys(link, p.link);
+  pose_keys(pose, p.pose);
+  control_keys(control, p.control);
   return out;
 }
 

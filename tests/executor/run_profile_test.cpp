@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "executor/run_profile.hpp"
@@ -97,4 +98,40 @@ TEST(RunProfile, RefusesBadValues) {
   EXPECT_NE(error_for("lag", "[robot]\n[control]\nlag_full_rate = 5\nlag_zero_rate = 4\n").find("lag_zero_rate"), std::string::npos);
   EXPECT_NE(error_for("syntax", "[robot]\n[link\n").find("line 2"), std::string::npos);
   EXPECT_EQ(error_for("ok", "[robot]\n[link]\nbaud = 9600\n"), "");
+}
+
+// describe() lists every key the reader takes, with its value: its lines for [link], [pose],
+// [control] and [control.calibration], written back as a profile, read to the same lines.
+TEST(RunProfile, DescribeListsEveryKeySoItReadsBack) {
+  const RunProfile p = read_run_profile(write_profile("described", R"([robot]
+[link]
+mode = "full"
+startup_grace = 1.25
+[control]
+resume_distance = 7.5
+resume_heading = 0.3
+[control.calibration]
+dead_band = 12
+)"));
+  const std::vector<std::string> lines = describe(p);
+  std::map<std::string, std::string> tables;  // "control.calibration" -> its "key = value" lines
+  for (const std::string& l : lines) {
+    const size_t space = l.find(' '), dot = l.rfind('.', space);
+    const std::string table = l.substr(0, dot), key = l.substr(dot + 1, space - dot - 1);
+    std::string value = l.substr(space + 1);
+    if (table.rfind("robot", 0) == 0 || table == "profile" || dot == std::string::npos) continue;
+    if (value.find_first_not_of("0123456789.-+e") != std::string::npos && value != "true" && value != "false")
+      value = '"' + value + '"';
+    tables[table] += key + " = " + value + "\n";
+  }
+  ASSERT_EQ(tables.size(), 4u);
+  EXPECT_NE(tables["link"].find("startup_grace = 1.25"), std::string::npos) << tables["link"];
+  EXPECT_NE(tables["control"].find("resume_distance = 7.5"), std::string::npos) << tables["control"];
+  EXPECT_NE(tables["control"].find("resume_heading = 0.3"), std::string::npos) << tables["control"];
+  std::string text = "[robot]\n";
+  for (const auto& [table, keys] : tables) text += "[" + table + "]\n" + keys;
+  const RunProfile back = read_run_profile(write_profile("described_back", text));
+  std::vector<std::string> again = describe(back);
+  ASSERT_EQ(again.size(), lines.size()) << text;
+  for (size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(again[i], lines[i]);  // [0] names the file
 }
