@@ -4,7 +4,7 @@ kerf_library(kerf_cli
   PUBLIC_DEPS kerf_formats CLI11::CLI11 kerf_check
   PRIVATE_DEPS nlohmann_json::nlohmann_json kerf_pipeline kerf_planner kerf_timing kerf_exporters kerf_format_profile
                kerf_format_atomic kerf_exporter_report kerf_exporter_gcode kerf_view
-               kerf_diff kerf_exporter_diff)
+               kerf_diff kerf_exporter_diff kerf_plan_json_read)
 
 kerf_executable(kerf SOURCES kerf_main.cpp DEPS kerf_cli)
 kerf_executable(kerf-sim SOURCES kerf_sim_main.cpp DEPS kerf_sim CLI11::CLI11)

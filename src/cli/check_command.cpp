@@ -8,6 +8,7 @@
 #include <string>
 
 #include "check/check.hpp"
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
 #include "cli/read_options.hpp"
@@ -205,8 +206,8 @@ ExitStatus run_check(const CheckArgs& a) {
 }  // namespace
 
 void add_check_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<CheckArgs>();
-  auto* cmd = app.add_subcommand("check", "Verify a trajectory against its drawing (exit 0 all checks hold, 1 not)");
+  const auto [cmd, args] =
+      make_command<CheckArgs>(app, "check", "Verify a trajectory against its drawing (exit 0 all checks hold, 1 not)");
   cmd->add_option("trajectory", args->trajectory, "The trajectory, S.traj.csv")->required();
   cmd->add_option("--against", args->against, "The drawing it was planned from (.dxf, .svg, mesh)")->required();
   cmd->add_option("--plan", args->plan,
@@ -218,9 +219,7 @@ void add_check_command(CLI::App& app, ExitStatus& status) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--show", args->show, "Violations shown per kind in the text output")->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (see docs/check.md) instead of text");
-  add_memory_option(*cmd, args->max_memory);
-  add_reader_options(*cmd, args->reader);
-  cmd->callback([args, &status] { status = run_check(*args); });
+  finish_command(*cmd, args, status, run_check);
 }
 
 }  // namespace kerf::cli

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
 #include "diff/figures.hpp"
@@ -46,11 +47,11 @@ void check_program(const DiffArgs& a, const diff::Log& log) {
 }
 
 // `reading` is set to the file an allocation failure would name: the plan, then the log.
-ExitStatus run_diff(const DiffArgs& a, const std::string*& reading) {
-  reading = &a.plan;
+ExitStatus run_diff(const DiffArgs& a, std::string& reading) {
+  reading = a.plan;
   const formats::Trajectory trajectory = formats::read_trajectory(a.plan);
   const diff::PlanPath plan(trajectory, a.plan);
-  reading = &a.log;
+  reading = a.log;
   const diff::Log log = diff::read_log(a.log);
   for (const std::string& w : log.warnings) std::cerr << "kerf diff: warning: " << w << "\n";
   check_program(a, log);
@@ -73,22 +74,15 @@ ExitStatus run_diff(const DiffArgs& a, const std::string*& reading) {
 // run_diff under --max-memory, its errors as one message each.
 ExitStatus guarded_diff(const DiffArgs& a) {
   if (!apply_memory_option(a.max_memory, "diff")) return ExitStatus::Failed;
-  const std::string* reading = &a.plan;
-  try {
-    return run_diff(a, reading);
-  } catch (const std::bad_alloc&) {
-    std::cerr << "kerf diff: " << out_of_memory(*reading) << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "kerf diff: " << e.what() << "\n";
-  }
-  return ExitStatus::Failed;
+  std::string reading = a.plan;
+  return run_reporting_errors("diff", reading, [&] { return run_diff(a, reading); });
 }
 
 }  // namespace
 
 void add_diff_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<DiffArgs>();
-  auto* cmd = app.add_subcommand("diff", "Compare a run's log with its plan: error figures and plots");
+  const auto [cmd, args] =
+      make_command<DiffArgs>(app, "diff", "Compare a run's log with its plan: error figures and plots");
   cmd->add_option("plan", args->plan, "The planned trajectory S.traj.csv")->required()->check(CLI::ExistingFile);
   cmd->add_option("log", args->log, "A kerf-run log or a kerf-sim truth log (told apart by their headers)")
       ->required()
@@ -104,8 +98,7 @@ void add_diff_command(CLI::App& app, ExitStatus& status) {
                   "Distance within which the run covers the plan, mm")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  add_memory_option(*cmd, args->max_memory);
-  cmd->callback([args, &status] { status = guarded_diff(*args); });
+  finish_command(*cmd, args, status, guarded_diff);
 }
 
 }  // namespace kerf::cli

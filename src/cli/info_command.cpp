@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
 #include "cli/read_options.hpp"
@@ -82,14 +83,12 @@ ExitStatus run_info(const InfoArgs& args) {
 }  // namespace
 
 void add_info_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<InfoArgs>();
-  auto* cmd = app.add_subcommand("info", "Report the loops, parts and holes kerf reads from drawings");
+  const auto [cmd, args] =
+      make_command<InfoArgs>(app, "info", "Report the loops, parts and holes kerf reads from drawings");
   cmd->add_option("files", args->files, "Drawings: .dxf, .svg, or meshes (.stl .obj .ply .3mf ...)")
       ->required();
   cmd->add_flag("--json", args->json, "Print JSON (schema in docs/formats.md) instead of text");
-  add_memory_option(*cmd, args->max_memory);
-  add_reader_options(*cmd, args->reader);
-  cmd->callback([args, &status] { status = run_info(*args); });
+  finish_command(*cmd, args, status, run_info);
 }
 
 }  // namespace kerf::cli

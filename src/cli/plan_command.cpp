@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
 #include "cli/plan_summary.hpp"
@@ -199,8 +200,8 @@ ExitStatus run_plan(const PlanArgs& args) {
 }  // namespace
 
 void add_plan_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<PlanArgs>();
-  auto* cmd = app.add_subcommand("plan", "Plan cuts: drawings to trajectories and plan summaries");
+  const auto [cmd, args] =
+      make_command<PlanArgs>(app, "plan", "Plan cuts: drawings to trajectories and plan summaries");
   cmd->add_option("inputs", args->inputs, "Drawings: .dxf, .svg, or meshes")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder (created if missing)")->capture_default_str();
   // Missing files and folders are the profile reader's errors (status 1, tests/bad/profile/).
@@ -230,9 +231,7 @@ void add_plan_command(CLI::App& app, ExitStatus& status) {
   cmd->add_option("-j,--jobs", args->jobs, "Plan this many files in parallel")->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "Print only errors and incomplete plans");
-  add_memory_option(*cmd, args->max_memory);
-  add_reader_options(*cmd, args->reader);
-  cmd->callback([args, &status] { status = run_plan(*args); });
+  finish_command(*cmd, args, status, run_plan);
 }
 
 }  // namespace kerf::cli

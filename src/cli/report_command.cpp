@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
 #include "exporters/report.hpp"
@@ -47,7 +48,7 @@ void loops_from_drawing(exporters::ReportInput& in, const std::string& plan_path
 // One plan's report, written whole or not at all (exporters write under temporary names).
 ExitStatus report_one(const std::string& plan, const ReportArgs& args,
                       const std::vector<exporters::ReportFormat>& formats) {
-  try {
+  return run_reporting_errors("report", plan, [&] {
     exporters::ReportInput in = exporters::read_report_input(plan);
     if (in.loops.empty()) loops_from_drawing(in, plan);
     const std::filesystem::path dir =
@@ -58,12 +59,7 @@ ExitStatus report_one(const std::string& plan, const ReportArgs& args,
     for (size_t i = 0; i < formats.size(); ++i) std::cout << (i ? "," : "") << exporters::extension(formats[i]);
     std::cout << "}\n";
     return ExitStatus::Ok;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "kerf report: " << out_of_memory(plan) << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "kerf report: " << e.what() << "\n";
-  }
-  return ExitStatus::Failed;
+  });
 }
 
 ExitStatus run_report(const ReportArgs& args) {
@@ -91,15 +87,14 @@ ExitStatus run_report(const ReportArgs& args) {
 }  // namespace
 
 void add_report_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<ReportArgs>();
-  auto* cmd = app.add_subcommand("report", "Draw the plan report (SVG, PDF, PNG) from saved plan files");
+  const auto [cmd, args] =
+      make_command<ReportArgs>(app, "report", "Draw the plan report (SVG, PDF, PNG) from saved plan files");
   cmd->add_option("plans", args->plans, "Plan summaries S.plan.json (S.traj.csv is read from beside each)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->outdir, "Output folder (default: beside each plan)");
   cmd->add_option("--formats", args->formats, "Comma-separated: svg, pdf, png")->capture_default_str();
-  add_memory_option(*cmd, args->max_memory);
-  cmd->callback([args, &status] { status = run_report(*args); });
+  finish_command(*cmd, args, status, run_report);
 }
 
 }  // namespace kerf::cli

@@ -1,12 +1,13 @@
 // `kerf view S.plan.json [--run RUN.csv] [-o S.html]`: one self-contained HTML page to pan,
 // zoom, hover and play a plan, and to overlay a logged run (docs/report.md, "Viewer").
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
+#include "exporters/plan_json_read.hpp"
 #include "view/view.hpp"
 
 namespace kerf::cli {
@@ -19,44 +20,31 @@ struct ViewArgs {
   std::string max_memory;  // "" = the default (cli/memory_option.hpp)
 };
 
-std::string html_beside(const std::string& plan_path) {
-  const std::string suffix = ".plan.json";
-  if (plan_path.size() > suffix.size() && plan_path.compare(plan_path.size() - suffix.size(), suffix.size(), suffix) == 0)
-    return plan_path.substr(0, plan_path.size() - suffix.size()) + ".html";
-  return std::filesystem::path(plan_path).replace_extension(".html").string();
-}
-
 ExitStatus run_view(const ViewArgs& args) {
   if (!apply_memory_option(args.max_memory, "view")) return ExitStatus::Failed;
-  try {
+  return run_reporting_errors("view", args.plan, [&] {
     const std::optional<std::string> run = args.run.empty() ? std::nullopt : std::optional<std::string>(args.run);
     const view::ViewInput in = view::read_view_input(args.plan, run);
-    const std::string out = args.output.empty() ? html_beside(args.plan) : args.output;
+    const std::string out = args.output.empty() ? exporters::plan_file_beside(args.plan, ".html") : args.output;
     view::write_view(in, out);
     std::cout << args.plan << (run ? " + " + *run : std::string()) << " -> " << out << " (" << in.rows.size()
               << " of " << in.trajectory_rows << " trajectory rows drawn)\n";
     for (const std::string& w : in.warnings) std::cout << "  warning: " << w << "\n";
     return ExitStatus::Ok;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "kerf view: " << out_of_memory(args.plan) << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "kerf view: " << e.what() << "\n";
-  }
-  return ExitStatus::Failed;
+  });
 }
 
 }  // namespace
 
 void add_view_command(CLI::App& app, ExitStatus& status) {
-  auto args = std::make_shared<ViewArgs>();
-  auto* cmd = app.add_subcommand("view", "Write an interactive HTML viewer of a plan (and of a logged run)");
+  const auto [cmd, args] =
+      make_command<ViewArgs>(app, "view", "Write an interactive HTML viewer of a plan (and of a logged run)");
   cmd->add_option("plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--run", args->run, "A kerf-run log or a kerf-sim truth log to overlay")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "The HTML file (default: S.html beside the plan)");
-  add_memory_option(*cmd, args->max_memory);
-  cmd->callback([args, &status] { status = run_view(*args); });
+  finish_command(*cmd, args, status, run_view);
 }
 
 }  // namespace kerf::cli
