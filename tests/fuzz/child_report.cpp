@@ -5,10 +5,11 @@
 #include <stdlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace kerf::fuzz {
@@ -38,16 +39,49 @@ bool kerf_source(const std::string& file, const std::string& source_dir) {
   return !ec && inside(path, root) && !inside(path, root / "tests" / "fuzz");
 }
 
-// The owner of the first frame that is code in a sanitizer report.
+// A frame of a sanitizer's stack: "    #12 0x55f8 in f() /path/file.cpp:10:4".
+bool is_frame(std::string_view line) {
+  const std::size_t hash = line.find_first_not_of(" \t");
+  if (hash == std::string_view::npos || hash == 0 || line[hash] != '#') return false;
+  std::size_t i = hash + 1;
+  while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+  return i > hash + 1 && i < line.size() && line[i] == ' ';
+}
+
+// Drops a trailing ":digits" from s; false when s has none.
+bool drop_number(std::string_view& s) {
+  const std::size_t colon = s.rfind(':');
+  if (colon == std::string_view::npos || colon + 1 == s.size()) return false;
+  for (const char c : s.substr(colon + 1))
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  s = s.substr(0, colon);
+  return true;
+}
+
+// The source file of a frame that ends in "/file:line" or "/file:line:column", or empty.
+std::string_view frame_file(std::string_view line) {
+  const std::size_t space = line.find_last_of(" \t");
+  std::string_view file = line.substr(space == std::string_view::npos ? 0 : space + 1);
+  const std::size_t slash = file.find('/');
+  if (slash == std::string_view::npos) return {};
+  file = file.substr(slash);
+  if (!drop_number(file)) return {};
+  std::string_view without_column = file;
+  if (drop_number(without_column)) file = without_column;
+  return file;
+}
+
+// The owner of the first frame that is code in a sanitizer report. Plain string scanning:
+// std::regex took seconds on a child's report of deep template frames in this sanitized
+// build (a fuzz_mesh run of 2026-12-23 timed out inside regex_match), so the harness's own
+// parsing counted against libFuzzer's 10 s timeout.
 Owner first_owner(const std::string& report, const std::string& source_dir) {
-  static const std::regex frame(R"(^\s+#[0-9]+ .*)");
-  static const std::regex location(R"((/\S*):[0-9]+(:[0-9]+)?$)");
   std::istringstream lines(report);
   for (std::string line; std::getline(lines, line);) {
-    if (!std::regex_match(line, frame)) continue;
+    if (!is_frame(line)) continue;
     if (line.find("libassimp") != std::string::npos) return Owner::Assimp;
-    std::smatch m;
-    if (std::regex_search(line, m, location) && kerf_source(m[1].str(), source_dir)) return Owner::Kerf;
+    const std::string_view file = frame_file(line);
+    if (!file.empty() && kerf_source(std::string(file), source_dir)) return Owner::Kerf;
   }
   return Owner::Unknown;
 }
