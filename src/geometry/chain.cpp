@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace kerf::geometry {
 namespace {
@@ -18,31 +19,69 @@ std::string describe(const std::vector<OpenEnd>& ends) {
   return s.str();
 }
 
-// Uniform grid over piece ends; a query looks at the 3x3 cells around a point.
+// Uniform grid over piece ends; a query looks at the 3x3 cells around a point. The ends are
+// sorted by cell (then id) into one array, and an open-addressing table maps a cell to its
+// run: a node-based map of vectors cost two allocations per cell and a chain of cache misses
+// per probe, most of chaining a 10^6-edge DXF sheet (docs/performance.md, Reading). Ends are
+// visited in the same order as before (cells by dx, dy; ids ascending in a cell).
 class EndIndex {
  public:
-  explicit EndIndex(double cell) : cell_(cell) {}
-
-  void add(Point p, size_t end_id) { cells_[key(cell_of(p.x), cell_of(p.y))].push_back(end_id); }
+  // Ends 0 .. count-1, end i at point_of(i).
+  template <class PointOf>
+  EndIndex(double cell, size_t count, PointOf&& point_of) : cell_(cell) {
+    entries_.reserve(count);
+    for (size_t id = 0; id < count; ++id) {
+      const Point p = point_of(id);
+      entries_.push_back({key(cell_of(p.x), cell_of(p.y)), id});
+    }
+    std::sort(entries_.begin(), entries_.end());
+    size_t cells = 0;
+    for (size_t i = 0; i < entries_.size(); ++i)
+      cells += i == 0 || entries_[i].first != entries_[i - 1].first;
+    size_t slots = 16;
+    while (slots < 2 * cells) slots *= 2;  // at most half full: short probe runs
+    mask_ = slots - 1;
+    table_.assign(slots, Slot{});
+    for (size_t b = 0; b < entries_.size();) {
+      size_t e = b + 1;
+      while (e < entries_.size() && entries_[e].first == entries_[b].first) ++e;
+      size_t i = slot_of(entries_[b].first);
+      while (table_[i].end != 0) i = (i + 1) & mask_;
+      table_[i] = {entries_[b].first, b, e};
+      b = e;
+    }
+  }
 
   template <class Visit>
   void near(Point p, Visit&& visit) const {
     const int64_t cx = cell_of(p.x), cy = cell_of(p.y);
     for (int64_t dx = -1; dx <= 1; ++dx)
       for (int64_t dy = -1; dy <= 1; ++dy) {
-        auto it = cells_.find(key(cx + dx, cy + dy));
-        if (it == cells_.end()) continue;
-        for (size_t id : it->second) visit(id);
+        const uint64_t k = key(cx + dx, cy + dy);
+        for (size_t i = slot_of(k); table_[i].end != 0; i = (i + 1) & mask_) {
+          if (table_[i].key != k) continue;
+          for (size_t j = table_[i].begin; j < table_[i].end; ++j) visit(entries_[j].second);
+          break;
+        }
       }
   }
 
  private:
+  struct Slot {
+    uint64_t key = 0;
+    size_t begin = 0, end = 0;  // end 0: empty
+  };
   int64_t cell_of(double v) const { return static_cast<int64_t>(std::floor(v / cell_)); }
   static uint64_t key(int64_t x, int64_t y) {
     return (static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^ static_cast<uint64_t>(y);
   }
+  size_t slot_of(uint64_t k) const {
+    return static_cast<size_t>((k * 0xD6E8FEB86659FD93ull) >> 32) & mask_;
+  }
   double cell_;
-  std::unordered_map<uint64_t, std::vector<size_t>> cells_;
+  std::vector<std::pair<uint64_t, size_t>> entries_;  // (cell key, end id), sorted
+  std::vector<Slot> table_;
+  size_t mask_ = 0;
 };
 
 }  // namespace
@@ -81,15 +120,11 @@ Chains chain_pieces_keep_open(std::vector<Piece> pieces, double join_tol) {
   }
 
   // End id 2k is the start of open[k], 2k+1 its end.
-  EndIndex index(std::max(join_tol, 1e-9));
   auto end_point = [&](size_t end_id) {
     const Polyline& p = pieces[open[end_id / 2]].points;
     return end_id % 2 == 0 ? p.front() : p.back();
   };
-  for (size_t k = 0; k < open.size(); ++k) {
-    index.add(end_point(2 * k), 2 * k);
-    index.add(end_point(2 * k + 1), 2 * k + 1);
-  }
+  const EndIndex index(std::max(join_tol, 1e-9), 2 * open.size(), end_point);
 
   std::vector<bool> used(open.size(), false);
   for (size_t start = 0; start < open.size(); ++start) {
