@@ -16,13 +16,16 @@ Builder::Builder(const std::string& file, const ReadOptions& options, const Scan
 }
 
 std::vector<geometry::Piece> Builder::run(const Affine& units) {
+  pieces_.reserve(scan_.model.size());  // a piece per entity of model space, more through INSERTs
   walk(scan_.model, Context{units, "", "", 0}, true);
   report();
   return std::move(pieces_);
 }
 
 std::string Builder::where(size_t id, const std::string& layer, const Context& ctx) const {
-  return describe(rec(id)) + " on layer " + layer + ctx.via;
+  std::string s = describe(rec(id));  // one per piece: appended in place, not through temporaries
+  s.append(" on layer ").append(layer).append(ctx.via);
+  return s;
 }
 
 void Builder::fail(size_t id, const std::string& layer, const Context& ctx,

@@ -27,9 +27,11 @@ Section section_of(std::string_view n) {
 }
 
 std::string describe(const Record& r) {
-  std::string s = r.type;
-  if (!r.handle.empty()) s += " handle " + r.handle;
-  s += " (line " + std::to_string(r.line) + ")";
+  std::string s;
+  s.reserve(64);  // the type, handle, line and the layer Builder::where appends, in one allocation
+  s.append(r.type);
+  if (!r.handle.empty()) s.append(" handle ").append(r.handle);
+  s.append(" (line ").append(std::to_string(r.line)).append(")");
   return s;
 }
 

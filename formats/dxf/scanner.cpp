@@ -272,11 +272,10 @@ class Scanner {
     }
     if (scan_.records.size() >= kMaxRecords)
       fail_line(line, "more than " + std::to_string(kMaxRecords) + " entities and table records (kerf's limit)");
-    Record r;
+    Record& r = scan_.records.emplace_back();
     r.type = type;
     r.line = line;
     r.section = section_;
-    scan_.records.push_back(std::move(r));
     current_ = scan_.records.size() - 1;
     if (section_ == Section::Blocks) {
       if (type == "BLOCK") block_ = *current_;

@@ -32,10 +32,14 @@ std::string_view trim(std::string_view s) {
 }
 
 std::optional<double> parse_float(std::string_view v) {
-  std::string s(trim(v));
-  std::replace(s.begin(), s.end(), ',', '.');
-  const char* b = s.data();
-  const char* e = b + s.size();
+  const std::string_view t = trim(v);
+  if (t.find(',') != std::string_view::npos) {  // a decimal comma: parsed from a copy with '.'
+    std::string s(t);
+    std::replace(s.begin(), s.end(), ',', '.');
+    return parse_float(s);
+  }
+  const char* b = t.data();
+  const char* e = b + t.size();
   if (b != e && *b == '+') ++b;
   double x = 0;
   const auto r = std::from_chars(b, e, x, std::chars_format::general);
