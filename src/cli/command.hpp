@@ -4,7 +4,7 @@
 // told ("kerf COMMAND: ..." on stderr, status 1).
 //
 // Use: auto [cmd, args] = make_command<InfoArgs>(app, "info", "Report ...");
-//      cmd->add_option("files", args->files, ...);  (the command's own options)
+//      add_input_files(*cmd, "files", args->files, ...);  (the command's own options)
 //      finish_command(*cmd, args, status, run_info);
 // and inside run_info, around each input: return run_reporting_errors("info", file, [&] { ... });
 #pragma once
@@ -43,6 +43,13 @@ void finish_command(CLI::App& cmd, const std::shared_ptr<Args>& args, ExitStatus
   add_memory_option(cmd, args->max_memory);
   if constexpr (requires { args->reader; }) add_reader_options(cmd, args->reader);
   cmd.callback([args, &status, run] { status = run(*args); });
+}
+
+// A required positional argument naming existing files (or one file): a missing one is a usage
+// error (status 2) before any work.
+template <class Target>
+CLI::Option* add_input_files(CLI::App& cmd, const std::string& name, Target& files, const std::string& about) {
+  return cmd.add_option(name, files, about)->required()->check(CLI::ExistingFile);
 }
 
 // body()'s status; an exception it throws is one line on stderr and ExitStatus::Failed. An

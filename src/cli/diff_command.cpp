@@ -83,10 +83,8 @@ ExitStatus guarded_diff(const DiffArgs& a) {
 void add_diff_command(CLI::App& app, ExitStatus& status) {
   const auto [cmd, args] =
       make_command<DiffArgs>(app, "diff", "Compare a run's log with its plan: error figures and plots");
-  cmd->add_option("plan", args->plan, "The planned trajectory S.traj.csv")->required()->check(CLI::ExistingFile);
-  cmd->add_option("log", args->log, "A kerf-run log or a kerf-sim truth log (told apart by their headers)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_files(*cmd, "plan", args->plan, "The planned trajectory S.traj.csv");
+  add_input_files(*cmd, "log", args->log, "A kerf-run log or a kerf-sim truth log (told apart by their headers)");
   cmd->add_option("-o,--output", args->output, "Write the plot: FILE.svg, FILE.pdf or FILE.png")
       ->check([](const std::string& path) {
         return exporters::diff_plot_format(path) ? std::string() : std::string("the plot is .svg, .pdf or .png");

@@ -89,9 +89,7 @@ ExitStatus run_report(const ReportArgs& args) {
 void add_report_command(CLI::App& app, ExitStatus& status) {
   const auto [cmd, args] =
       make_command<ReportArgs>(app, "report", "Draw the plan report (SVG, PDF, PNG) from saved plan files");
-  cmd->add_option("plans", args->plans, "Plan summaries S.plan.json (S.traj.csv is read from beside each)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_files(*cmd, "plans", args->plans, "Plan summaries S.plan.json (S.traj.csv is read from beside each)");
   cmd->add_option("-o,--output", args->outdir, "Output folder (default: beside each plan)");
   cmd->add_option("--formats", args->formats, "Comma-separated: svg, pdf, png")->capture_default_str();
   finish_command(*cmd, args, status, run_report);

@@ -39,9 +39,7 @@ ExitStatus run_view(const ViewArgs& args) {
 void add_view_command(CLI::App& app, ExitStatus& status) {
   const auto [cmd, args] =
       make_command<ViewArgs>(app, "view", "Write an interactive HTML viewer of a plan (and of a logged run)");
-  cmd->add_option("plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_files(*cmd, "plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)");
   cmd->add_option("--run", args->run, "A kerf-run log or a kerf-sim truth log to overlay")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "The HTML file (default: S.html beside the plan)");
   finish_command(*cmd, args, status, run_view);
