@@ -12,19 +12,15 @@
 
 namespace kerf::executor {
 
-RunLog::RunLog(const std::string& path, bool append) : path_(path) {
-  file_ = std::fopen(path.c_str(), append ? "a" : "w");
+RunLog::RunLog(const std::string& path, bool append)
+    : path_(path), file_(std::fopen(path.c_str(), append ? "a" : "w")) {
   if (!file_) throw formats::WriteError(path, std::strerror(errno));
 }
 
-RunLog::~RunLog() {
-  if (file_) std::fclose(file_);
-}
-
 void RunLog::line(const std::string& text) {
-  std::fputs(text.c_str(), file_);
-  std::fputc('\n', file_);
-  std::fflush(file_);
+  std::fputs(text.c_str(), file_.get());
+  std::fputc('\n', file_.get());
+  std::fflush(file_.get());
 }
 
 void RunLog::comment(const std::string& text) { line("# " + text); }

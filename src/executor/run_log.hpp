@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "formats/run_log.hpp"
@@ -39,9 +40,6 @@ class RunLog {
  public:
   // Creates (or with append, opens for appending) the file. Throws formats::WriteError.
   RunLog(const std::string& path, bool append);
-  ~RunLog();
-  RunLog(const RunLog&) = delete;
-  RunLog& operator=(const RunLog&) = delete;
 
   void comment(const std::string& text);  // "# text"
   void header();
@@ -52,7 +50,10 @@ class RunLog {
  private:
   void line(const std::string& text);
   std::string path_;
-  std::FILE* file_ = nullptr;
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, Close> file_;
 };
 
 // What --resume needs from an earlier log.

@@ -28,33 +28,24 @@ void make_raw(int fd) {
 }  // namespace
 
 Pty::Pty() {
-  master_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (master_ < 0) fail("posix_openpt");
-  if (::grantpt(master_) != 0) fail("grantpt");
-  if (::unlockpt(master_) != 0) fail("unlockpt");
+  master_.reset(::posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC));
+  if (!master_.valid()) fail("posix_openpt");
+  const int master = master_.get();
+  if (::grantpt(master) != 0) fail("grantpt");
+  if (::unlockpt(master) != 0) fail("unlockpt");
   char name[128];
-  if (::ptsname_r(master_, name, sizeof name) != 0) fail("ptsname");
+  if (::ptsname_r(master, name, sizeof name) != 0) fail("ptsname");
   slave_name_ = name;
-  hold_ = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (hold_ < 0) fail("open " + slave_name_);
-  make_raw(hold_);  // the line discipline is the slave's: no echo, no line editing, 8 bits
-  const int flags = ::fcntl(master_, F_GETFL);
-  if (flags < 0 || ::fcntl(master_, F_SETFL, flags | O_NONBLOCK) != 0) fail("fcntl");
-}
-
-Pty::~Pty() {
-  if (hold_ >= 0) ::close(hold_);
-  if (master_ >= 0) ::close(master_);
-}
-
-void Pty::release_hold() {
-  if (hold_ >= 0) ::close(hold_);
-  hold_ = -1;
+  hold_.reset(::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC));
+  if (!hold_.valid()) fail("open " + slave_name_);
+  make_raw(hold_.get());  // the line discipline is the slave's: no echo, no line editing, 8 bits
+  const int flags = ::fcntl(master, F_GETFL);
+  if (flags < 0 || ::fcntl(master, F_SETFL, flags | O_NONBLOCK) != 0) fail("fcntl");
 }
 
 ReadStatus Pty::read(std::span<std::uint8_t> buf, std::size_t& got) {
   got = 0;
-  const ssize_t n = ::read(master_, buf.data(), buf.size());
+  const ssize_t n = ::read(master_.get(), buf.data(), buf.size());
   if (n > 0) {
     got = static_cast<std::size_t>(n);
     return ReadStatus::Data;
@@ -65,7 +56,7 @@ ReadStatus Pty::read(std::span<std::uint8_t> buf, std::size_t& got) {
 }
 
 bool Pty::write(std::span<const std::uint8_t> bytes) {
-  const ssize_t n = ::write(master_, bytes.data(), bytes.size());
+  const ssize_t n = ::write(master_.get(), bytes.data(), bytes.size());
   // A pty takes a short frame whole or not at all when it has room; a partial write of a
   // frame would desynchronise the reader, so it counts as a failure to report.
   return n == static_cast<ssize_t>(bytes.size());

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/output_file.hpp"
+#include "sim/unique_fd.hpp"
 
 namespace kerf::sim {
 
@@ -20,14 +21,11 @@ enum class ReadStatus { Data, Nothing, PeerClosed };
 class Pty {
  public:
   Pty();  // throws OutputError
-  ~Pty();
-  Pty(const Pty&) = delete;
-  Pty& operator=(const Pty&) = delete;
 
   const std::string& slave_name() const { return slave_name_; }
-  int master_fd() const { return master_; }
-  void release_hold();
-  bool holding() const { return hold_ >= 0; }
+  int master_fd() const { return master_.get(); }
+  void release_hold() { hold_.reset(); }
+  bool holding() const { return hold_.valid(); }
 
   // Reads what is there into buf (at most its size); `got` is set to the count.
   ReadStatus read(std::span<std::uint8_t> buf, std::size_t& got);
@@ -36,8 +34,8 @@ class Pty {
   bool write(std::span<const std::uint8_t> bytes);
 
  private:
-  int master_ = -1;
-  int hold_ = -1;
+  UniqueFd master_;
+  UniqueFd hold_;  // our own slave descriptor, until release_hold()
   std::string slave_name_;
 };
 

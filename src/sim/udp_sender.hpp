@@ -6,20 +6,19 @@
 
 #include <string>
 
+#include "sim/unique_fd.hpp"
+
 namespace kerf::sim {
 
 // Usage: UdpSender udp(port) (throws OutputError); udp.send(line) per datagram.
 class UdpSender {
  public:
   explicit UdpSender(int port);
-  ~UdpSender();
-  UdpSender(const UdpSender&) = delete;
-  UdpSender& operator=(const UdpSender&) = delete;
 
   bool send(const std::string& datagram);  // false if the kernel refused it
 
  private:
-  int fd_ = -1;
+  UniqueFd fd_;
   sockaddr_in to_{};
 };
 
