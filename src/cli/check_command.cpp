@@ -206,7 +206,7 @@ ExitStatus run_check(const CheckArgs& a) {
 }  // namespace
 
 void add_check_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
+  auto [cmd, args] =
       make_command<CheckArgs>(app, "check", "Verify a trajectory against its drawing (exit 0 all checks hold, 1 not)");
   cmd->add_option("trajectory", args->trajectory, "The trajectory, S.traj.csv")->required();
   cmd->add_option("--against", args->against, "The drawing it was planned from (.dxf, .svg, mesh)")->required();

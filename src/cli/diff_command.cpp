@@ -81,8 +81,7 @@ ExitStatus guarded_diff(const DiffArgs& a) {
 }  // namespace
 
 void add_diff_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
-      make_command<DiffArgs>(app, "diff", "Compare a run's log with its plan: error figures and plots");
+  auto [cmd, args] = make_command<DiffArgs>(app, "diff", "Compare a run's log with its plan: error figures and plots");
   add_input_files(*cmd, "plan", args->plan, "The planned trajectory S.traj.csv");
   add_input_files(*cmd, "log", args->log, "A kerf-run log or a kerf-sim truth log (told apart by their headers)");
   cmd->add_option("-o,--output", args->output, "Write the plot: FILE.svg, FILE.pdf or FILE.png")

@@ -83,8 +83,7 @@ ExitStatus run_info(const InfoArgs& args) {
 }  // namespace
 
 void add_info_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
-      make_command<InfoArgs>(app, "info", "Report the loops, parts and holes kerf reads from drawings");
+  auto [cmd, args] = make_command<InfoArgs>(app, "info", "Report the loops, parts and holes kerf reads from drawings");
   cmd->add_option("files", args->files, "Drawings: .dxf, .svg, or meshes (.stl .obj .ply .3mf ...)")
       ->required();
   cmd->add_flag("--json", args->json, "Print JSON (schema in docs/formats.md) instead of text");

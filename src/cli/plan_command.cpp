@@ -200,8 +200,7 @@ ExitStatus run_plan(const PlanArgs& args) {
 }  // namespace
 
 void add_plan_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
-      make_command<PlanArgs>(app, "plan", "Plan cuts: drawings to trajectories and plan summaries");
+  auto [cmd, args] = make_command<PlanArgs>(app, "plan", "Plan cuts: drawings to trajectories and plan summaries");
   cmd->add_option("inputs", args->inputs, "Drawings: .dxf, .svg, or meshes")->required();
   cmd->add_option("-o,--output", args->outdir, "Output folder (created if missing)")->capture_default_str();
   // Missing files and folders are the profile reader's errors (status 1, tests/bad/profile/).

@@ -87,7 +87,7 @@ ExitStatus run_report(const ReportArgs& args) {
 }  // namespace
 
 void add_report_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
+  auto [cmd, args] =
       make_command<ReportArgs>(app, "report", "Draw the plan report (SVG, PDF, PNG) from saved plan files");
   add_input_files(*cmd, "plans", args->plans, "Plan summaries S.plan.json (S.traj.csv is read from beside each)");
   cmd->add_option("-o,--output", args->outdir, "Output folder (default: beside each plan)");

@@ -37,7 +37,7 @@ ExitStatus run_view(const ViewArgs& args) {
 }  // namespace
 
 void add_view_command(CLI::App& app, ExitStatus& status) {
-  const auto [cmd, args] =
+  auto [cmd, args] =
       make_command<ViewArgs>(app, "view", "Write an interactive HTML viewer of a plan (and of a logged run)");
   add_input_files(*cmd, "plan", args->plan, "Plan summary S.plan.json (S.traj.csv is read from beside it)");
   cmd->add_option("--run", args->run, "A kerf-run log or a kerf-sim truth log to overlay")->check(CLI::ExistingFile);
