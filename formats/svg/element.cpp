@@ -16,6 +16,21 @@ std::optional<std::string> take(xmlChar* v) {
   return s;
 }
 
+// text.rfind(word, last), by memrchr for its first character: rfind compares at every byte,
+// and a path's line can be megabytes long.
+size_t last_at_or_before(const std::string& text, const std::string& word, size_t last) {
+  if (word.empty() || word.size() > text.size()) return text.rfind(word, last);
+  size_t end = std::min(last, text.size() - word.size()) + 1;  // candidates start before this
+  while (end > 0) {
+    const void* hit = memrchr(text.data(), word[0], end);
+    if (!hit) return std::string::npos;
+    const size_t at = static_cast<size_t>(static_cast<const char*>(hit) - text.data());
+    if (text.compare(at, word.size(), word) == 0) return at;
+    end = at;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 std::optional<std::string> attribute(xmlNode* node, const char* name) {
@@ -36,8 +51,10 @@ bool in_svg_namespace(xmlNode* node) {
 
 SourceText::SourceText(const std::string& b) : bytes(&b) {
   line_starts.push_back(0);
-  for (size_t i = 0; i < b.size(); ++i)
-    if (b[i] == '\n') line_starts.push_back(i + 1);
+  const char* const begin = b.data();
+  const char* const end = begin + b.size();
+  for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p))));)
+    line_starts.push_back(static_cast<size_t>(++p - begin));
 }
 
 // xmlGetLineNo gives the line where a start tag ends; Inkscape writes one attribute per line,
@@ -56,7 +73,7 @@ long start_line(xmlNode* node) {
   if (node->ns && node->ns->prefix) qname += reinterpret_cast<const char*>(node->ns->prefix) + std::string(":");
   qname += local_name(node);
   for (size_t pos = line_end; pos > 0;) {
-    const size_t at = text.rfind(qname, pos - 1);
+    const size_t at = last_at_or_before(text, qname, pos - 1);
     if (at == std::string::npos) break;
     const size_t after = at + qname.size();
     if (after < text.size() && (std::isspace(static_cast<unsigned char>(text[after])) ||

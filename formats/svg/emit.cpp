@@ -40,25 +40,27 @@ Polyline flatten_curve(Point from, const Curve& c, Point end, double local_tol,
 
 // The subpath as a polyline in the element's user space, each command ending exactly where the
 // next starts; every point counted against the file's budget before it is stored (the lines
-// between two curves at once: the same total, the same error).
-Polyline flatten_subpath(const Subpath& sp, double local_tol, geometry::PointBudget& budget) {
-  budget.take(1);
-  Polyline local;
-  local.reserve(sp.ends.size() + 1);
-  local.push_back(sp.start);
-  size_t done = 0;  // commands in `local`
-  for (const Subpath::CurveAt& at : sp.curves) {
-    budget.take(static_cast<double>(at.command - done));
-    local.insert(local.end(), sp.ends.begin() + static_cast<std::ptrdiff_t>(done),
-                 sp.ends.begin() + static_cast<std::ptrdiff_t>(at.command));
-    const Point end = sp.ends[at.command];
-    Polyline part = flatten_curve(local.back(), at.curve, end, local_tol, budget);
-    part.back() = end;  // exactly where the next command starts
-    local.insert(local.end(), part.begin() + 1, part.end());
-    done = at.command + 1;
+// between two curves at once: the same total, the same error). Takes the subpath's points.
+Polyline flatten_subpath(Subpath& sp, double local_tol, geometry::PointBudget& budget) {
+  const std::vector<Point>& pts = sp.points;
+  if (sp.curves.empty()) {
+    budget.take(static_cast<double>(pts.size()));
+    return std::move(sp.points);
   }
-  budget.take(static_cast<double>(sp.ends.size() - done));
-  local.insert(local.end(), sp.ends.begin() + static_cast<std::ptrdiff_t>(done), sp.ends.end());
+  Polyline local;
+  local.reserve(pts.size());
+  size_t done = 0;  // points of `pts` in `local`
+  for (const Subpath::CurveAt& at : sp.curves) {
+    budget.take(static_cast<double>(at.end - done));
+    local.insert(local.end(), pts.begin() + static_cast<std::ptrdiff_t>(done),
+                 pts.begin() + static_cast<std::ptrdiff_t>(at.end));
+    Polyline part = flatten_curve(local.back(), at.curve, pts[at.end], local_tol, budget);
+    part.back() = pts[at.end];  // exactly where the next command starts
+    local.insert(local.end(), part.begin() + 1, part.end());
+    done = at.end + 1;
+  }
+  budget.take(static_cast<double>(pts.size() - done));
+  local.insert(local.end(), pts.begin() + static_cast<std::ptrdiff_t>(done), pts.end());
   return local;
 }
 
@@ -89,7 +91,7 @@ void Node::emit() {
 
   const std::string& where = shared_->described(xml_);
   int index = 0;
-  for (const Subpath& sp : subpaths_) {
+  for (Subpath& sp : subpaths_) {
     ++index;
     const std::string origin =
         subpaths_.size() > 1 ? where + ", subpath " + std::to_string(index) : where;

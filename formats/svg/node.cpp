@@ -51,7 +51,7 @@ void Node::transform_matrix(const boost::array<double, 6>& m) {
 
 void Node::path_move_to(double x, double y, svgpp::tag::coordinate::absolute) {
   const Point p = checked(x, y);
-  subpaths_.push_back({p, {}, {}, false});
+  subpaths_.push_back({{p}, {}, false});
   current_ = p;
 }
 
@@ -112,7 +112,7 @@ void Node::path_elliptical_arc_to(double rx, double ry, double x_axis_rotation, 
 void Node::path_close_subpath() {
   if (subpaths_.empty()) return;
   subpaths_.back().closed = true;
-  current_ = subpaths_.back().start;
+  current_ = subpaths_.back().points.front();
 }
 
 Point Node::checked(double x, double y) const {
@@ -124,10 +124,10 @@ Point Node::checked(double x, double y) const {
 void Node::add(Point end, const Curve* curve) {
   // A drawing command right after Z (or with no M, which svg++ rejects) starts a new
   // subpath at the current point.
-  if (subpaths_.empty() || subpaths_.back().closed) subpaths_.push_back({current_, {}, {}, false});
+  if (subpaths_.empty() || subpaths_.back().closed) subpaths_.push_back({{current_}, {}, false});
   Subpath& sp = subpaths_.back();
-  if (curve) sp.curves.push_back({sp.ends.size(), *curve});
-  sp.ends.push_back(end);
+  if (curve) sp.curves.push_back({sp.points.size(), *curve});
+  sp.points.push_back(end);
   current_ = end;
 }
 

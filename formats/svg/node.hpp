@@ -83,13 +83,13 @@ struct Curve {
   double rx = 0, ry = 0, phi = 0, theta = 0, sweep = 0;
 };
 
-// One subpath as absolute commands: where each ends, and the curves among them. A `d` of 10^6
-// lines is 16 MB of ends, not 10^6 curve-sized records (112 MB, grown and copied).
+// One subpath as absolute commands: where it starts and where each command ends, and the curves
+// among them. A `d` of 10^6 lines is 16 MB of points, not 10^6 curve-sized records (112 MB,
+// grown and copied); without curves the points are the flattened subpath as they stand.
 struct Subpath {
-  Point start;
-  std::vector<Point> ends;  // the end of each command, in order
+  std::vector<Point> points;  // the start, then the end of each command, in order
   struct CurveAt {
-    size_t command;  // index in `ends`
+    size_t end;  // index in `points` of the curve's end (its start is the point before)
     Curve curve;
   };
   std::vector<CurveAt> curves;  // in command order

@@ -25,8 +25,19 @@ CgalPoint at(const Polyline& ring, size_t i) {
 }
 
 // Two consecutive edges a -> v -> b meet only at v unless they fold back onto each other.
+// Orientation rather than collinear (the same exact answer, and the kernel filters it
+// statically first); for collinear points, v lies between a and b when its coordinates do: plain
+// comparisons of doubles, exact, as CGAL::collinear_are_ordered_along_line compares them.
+bool between_on_line(const CgalPoint& a, const CgalPoint& v, const CgalPoint& b) {
+  if (a.x() < v.x()) return !(b.x() < v.x());
+  if (v.x() < a.x()) return !(v.x() < b.x());
+  if (a.y() < v.y()) return !(b.y() < v.y());
+  if (v.y() < a.y()) return !(v.y() < b.y());
+  return true;  // a == v
+}
+
 bool folds_back(const CgalPoint& a, const CgalPoint& v, const CgalPoint& b) {
-  return CGAL::collinear(a, v, b) && !CGAL::collinear_are_ordered_along_line(a, v, b);
+  return CGAL::orientation(a, v, b) == CGAL::COLLINEAR && !between_on_line(a, v, b);
 }
 
 // Where two edges that are known to meet do so (approximately: for messages only).
@@ -41,11 +52,13 @@ Point meeting_point(const Kernel::Segment_2& s, const Kernel::Segment_2& t) {
   return {s.source().x(), s.source().y()};
 }
 
-// The first pass boxes runs of this many consecutive edges: an eighth of the boxes for CGAL's
-// box intersection (most of find_contacts' time on a drawing whose loops do not meet), for 2K
-// cheap box tests per edge against its neighbour runs. The answer does not depend on it, only
-// the time (tests/geometry/contacts_test.cpp compares both passes on every run length).
-constexpr size_t kContactRun = 8;
+// The first pass boxes runs of this many consecutive edges: a sixteenth of the boxes for CGAL's
+// box intersection (most of find_contacts' time on a drawing whose loops do not meet), for a
+// few cheap box tests per edge against its own run and its neighbours. 8, 16 and 32 read the
+// 10^6-vertex bench SVGs within 10 % of each other, 4 is 25 % slower; larger runs test more
+// edges where runs pass close by. The answer does not depend on it, only the time
+// (tests/geometry/contacts_test.cpp compares it with every pair of edges for runs of 1 to 64).
+constexpr size_t kContactRun = 16;
 
 struct RunId {
   size_t ring;
@@ -58,38 +71,69 @@ struct EdgeBox {
   double xmin, ymin, xmax, ymax;
 };
 
-EdgeBox edge_box(const Polyline& ring, size_t i) {
-  const Point a = ring[i % ring.size()], b = ring[(i + 1) % ring.size()];
-  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
-}
-
 bool overlap(const EdgeBox& e, const EdgeBox& f) {
   return e.xmin <= f.xmax && f.xmin <= e.xmax && e.ymin <= f.ymax && f.ymin <= e.ymax;
 }
 
+// The edges of one run (those whose boxes reach into `within`, when given), by index in the
+// ring, with their boxes.
+struct RunEdges {
+  std::vector<size_t> index;
+  std::vector<EdgeBox> box;
+
+  void load(const Polyline& ring, const RunId& run, const EdgeBox* within) {
+    index.clear();
+    box.clear();
+    const size_t n = ring.size();
+    for (size_t i = run.first; i < run.first + run.count; ++i) {
+      const Point a = ring[i], b = ring[i + 1 == n ? 0 : i + 1];
+      const EdgeBox e{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+      if (within && !overlap(e, *within)) continue;
+      index.push_back(i);
+      box.push_back(e);
+    }
+  }
+};
+
 // Thrown out of the box intersection at the first contact: the full pass takes over.
 struct Met {};
 
-// Edges i of ring r and j of ring s (not consecutive in one ring) meet: find_contacts' test.
-bool edges_meet(const std::vector<Polyline>& rings, size_t r, size_t i, size_t s, size_t j) {
+// Edge k of run edges `e` (ring r) and edge l of `f` (ring s) meet, not being consecutive
+// edges of one ring: find_contacts' test, after their boxes.
+bool edges_meet(const std::vector<Polyline>& rings, size_t r, const RunEdges& e, size_t k, size_t s,
+                const RunEdges& f, size_t l) {
+  if (!overlap(e.box[k], f.box[l])) return false;
+  const size_t i = e.index[k], j = f.index[l];
   if (r == s) {
     const size_t n = rings[r].size();
     if (i == j || (i + 1) % n == j || (j + 1) % n == i) return false;
   }
-  if (!overlap(edge_box(rings[r], i), edge_box(rings[s], j))) return false;
   return CGAL::do_intersect(Kernel::Segment_2(at(rings[r], i), at(rings[r], i + 1)),
                             Kernel::Segment_2(at(rings[s], j), at(rings[s], j + 1)));
 }
 
-// The edges of run `a` whose boxes reach into `box`.
-void edges_into(const std::vector<Polyline>& rings, const RunId& a, const EdgeBox& box,
-                std::vector<size_t>& out) {
-  out.clear();
-  for (size_t i = a.first; i < a.first + a.count; ++i)
-    if (overlap(edge_box(rings[a.ring], i), box)) out.push_back(i);
-}
-
 EdgeBox box_of(const RunBox& b) { return {b.min_coord(0), b.min_coord(1), b.max_coord(0), b.max_coord(1)}; }
+
+// The ring's runs, boxed; true if two edges of one run meet or the ring folds back.
+bool box_runs(const std::vector<Polyline>& rings, size_t r, size_t run, RunEdges& edges,
+              std::vector<RunBox>& boxes) {
+  const Polyline& ring = rings[r];
+  const size_t n = ring.size();
+  for (size_t i = 0; n > 3 && i < n; ++i)
+    if (folds_back(at(ring, i), at(ring, i + 1), at(ring, i + 2))) return true;
+  for (size_t first = 0; first < n; first += run) {
+    const RunId id{r, first, std::min(run, n - first)};
+    edges.load(ring, id, nullptr);
+    EdgeBox b = edges.box.front();
+    for (const EdgeBox& e : edges.box) b = {std::min(b.xmin, e.xmin), std::min(b.ymin, e.ymin),
+                                            std::max(b.xmax, e.xmax), std::max(b.ymax, e.ymax)};
+    boxes.emplace_back(CGAL::Bbox_2(b.xmin, b.ymin, b.xmax, b.ymax), id);
+    for (size_t k = 0; k < id.count; ++k)
+      for (size_t l = k + 2; l < id.count; ++l)
+        if (edges_meet(rings, r, edges, k, r, edges, l)) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -97,29 +141,17 @@ EdgeBox box_of(const RunBox& b) { return {b.min_coord(0), b.min_coord(1), b.max_
 // are tested pairwise after their own boxes.
 bool any_contact(const std::vector<Polyline>& rings, size_t run) {
   std::vector<RunBox> boxes;
-  for (size_t r = 0; r < rings.size(); ++r) {
-    const Polyline& ring = rings[r];
-    const size_t n = ring.size();
-    for (size_t i = 0; n > 3 && i < n; ++i)
-      if (folds_back(at(ring, i), at(ring, i + 1), at(ring, i + 2))) return true;
-    for (size_t first = 0; first < n; first += run) {
-      const RunId id{r, first, std::min(run, n - first)};
-      CGAL::Bbox_2 box = at(ring, first).bbox();
-      for (size_t i = first + 1; i <= first + id.count; ++i) box += at(ring, i).bbox();
-      boxes.emplace_back(box, id);
-      for (size_t i = first; i < first + id.count; ++i)
-        for (size_t j = i + 2; j < first + id.count; ++j)
-          if (edges_meet(rings, r, i, r, j)) return true;
-    }
-  }
-  std::vector<size_t> in_a, in_b;
+  RunEdges in_a, in_b;
+  for (size_t r = 0; r < rings.size(); ++r)
+    if (box_runs(rings, r, run, in_a, boxes)) return true;
   auto report = [&](const RunBox& x, const RunBox& y) {
-    edges_into(rings, x.info(), box_of(y), in_a);
-    if (in_a.empty()) return;
-    edges_into(rings, y.info(), box_of(x), in_b);
-    for (size_t i : in_a)
-      for (size_t j : in_b)
-        if (edges_meet(rings, x.info().ring, i, y.info().ring, j)) throw Met{};
+    const EdgeBox bx = box_of(x), by = box_of(y);
+    in_a.load(rings[x.info().ring], x.info(), &by);
+    if (in_a.index.empty()) return;
+    in_b.load(rings[y.info().ring], y.info(), &bx);
+    for (size_t k = 0; k < in_a.index.size(); ++k)
+      for (size_t l = 0; l < in_b.index.size(); ++l)
+        if (edges_meet(rings, x.info().ring, in_a, k, y.info().ring, in_b, l)) throw Met{};
   };
   try {
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
@@ -128,7 +160,6 @@ bool any_contact(const std::vector<Polyline>& rings, size_t run) {
   }
   return false;
 }
-
 
 bool Contacts::none() const {
   return pairs.empty() && !flat_triangle && std::find(self.begin(), self.end(), true) == self.end();

@@ -41,7 +41,7 @@ RingFacts facts_of(const Polyline& r) {
   // one just left of v: the one from u where (u, v, w) turns left, w the other's start.
   bool found = false;
   for (size_t i = 0; i < n; ++i) {
-    const Point a = r[i], b = r[(i + 1) % n];
+    const Point a = r[i], b = r[i + 1 == n ? 0 : i + 1];
     const Point end = xy_less(a, b) ? b : a;
     if (found && xy_less(f.first_end, end)) continue;
     if (found && end == f.first_end) {
@@ -210,10 +210,13 @@ std::vector<WindingLoop> nested_winding_boundary(const std::vector<Polyline>& ri
     loop.source = static_cast<int>(k);
     loop.points.reserve(n);
     // The region on the left: counter-clockwise round its inside, clockwise round a hole.
-    if (in == (facts[k].orientation > 0)) {
-      for (size_t i = 0; i < n; ++i) loop.points.push_back(r[(e + i) % n]);
-    } else {
-      for (size_t i = 0; i < n; ++i) loop.points.push_back(r[(e + 1 + n - i) % n]);
+    if (in == (facts[k].orientation > 0)) {  // r[e], r[e + 1], ..., r[e - 1]
+      loop.points.insert(loop.points.end(), r.begin() + static_cast<std::ptrdiff_t>(e), r.end());
+      loop.points.insert(loop.points.end(), r.begin(), r.begin() + static_cast<std::ptrdiff_t>(e));
+    } else {  // r[e + 1], r[e], ..., r[e + 2]
+      const size_t from = e + 1 == n ? 0 : e + 1;
+      loop.points.insert(loop.points.end(), r.rend() - static_cast<std::ptrdiff_t>(from) - 1, r.rend());
+      loop.points.insert(loop.points.end(), r.rbegin(), r.rend() - static_cast<std::ptrdiff_t>(from) - 1);
     }
     out.push_back(std::move(loop));
   }
