@@ -259,35 +259,41 @@ constexpr FixedColumn kFixedColumns[] = {{&TrajectoryRow::t, "t", 6},     {&Traj
                                          {&TrajectoryRow::y, "y", 6},     {&TrajectoryRow::theta, "theta", 9},
                                          {&TrajectoryRow::v, "v", 6},     {&TrajectoryRow::kappa, "kappa", 10}};
 
-std::string render(const Trajectory& tr) {
+// The magic line, the metadata line (validated here) and the column header.
+std::string header(const Trajectory& tr) {
   std::string out;
-  out.reserve(128 + tr.rows.size() * 96);
   out.append(kMagic).append("\n# ").append(meta_json(tr.meta)).append("\n");
   out.append(kTrajectoryHeader).append("\n");
-  for (size_t i = 0; i < tr.rows.size(); ++i) {
-    const TrajectoryRow& r = tr.rows[i];
-    for (const FixedColumn& c : kFixedColumns) require_finite(r.*c.field, c.name, i);
-    if (r.dir < -1 || r.dir > 1)
-      throw std::invalid_argument("trajectory row " + std::to_string(i) + ": dir must be -1, 0 or 1");
-    if (r.cut < 0) throw std::invalid_argument("trajectory row " + std::to_string(i) + ": cut must be 0 or more");
-    if (r.section < -1)
-      throw std::invalid_argument("trajectory row " + std::to_string(i) + ": section must be -1 or more");
-    if (r.kind == '\0' || std::string_view("OCISL").find(r.kind) == std::string_view::npos)
-      throw std::invalid_argument("trajectory row " + std::to_string(i) + ": kind must be one of O C I S L");
-    for (const FixedColumn& c : kFixedColumns) {
-      append_fixed(out, r.*c.field, c.decimals);
-      out.push_back(',');
-    }
-    for (int TrajectoryRow::*field : {&TrajectoryRow::dir, &TrajectoryRow::cut, &TrajectoryRow::section}) {
-      append_int(out, r.*field);
-      out.push_back(',');
-    }
-    out.push_back(r.kind);
-    out.push_back('\n');
-  }
   return out;
 }
 
+void check_row(const TrajectoryRow& r, size_t i) {
+  for (const FixedColumn& c : kFixedColumns) require_finite(r.*c.field, c.name, i);
+  if (r.dir < -1 || r.dir > 1)
+    throw std::invalid_argument("trajectory row " + std::to_string(i) + ": dir must be -1, 0 or 1");
+  if (r.cut < 0) throw std::invalid_argument("trajectory row " + std::to_string(i) + ": cut must be 0 or more");
+  if (r.section < -1)
+    throw std::invalid_argument("trajectory row " + std::to_string(i) + ": section must be -1 or more");
+  if (r.kind == '\0' || std::string_view("OCISL").find(r.kind) == std::string_view::npos)
+    throw std::invalid_argument("trajectory row " + std::to_string(i) + ": kind must be one of O C I S L");
+}
+
+void append_row(std::string& out, const TrajectoryRow& r) {
+  for (const FixedColumn& c : kFixedColumns) {
+    append_fixed(out, r.*c.field, c.decimals);
+    out.push_back(',');
+  }
+  for (int TrajectoryRow::*field : {&TrajectoryRow::dir, &TrajectoryRow::cut, &TrajectoryRow::section}) {
+    append_int(out, r.*field);
+    out.push_back(',');
+  }
+  out.push_back(r.kind);
+  out.push_back('\n');
+}
+
+// Rows are written in pieces of about this many bytes: the file (41 MB at 10^5 vertices) is
+// never whole in memory, and a piece is large enough that the writes cost nothing extra.
+constexpr size_t kWritePiece = size_t{1} << 20;
 
 }  // namespace
 
@@ -337,7 +343,20 @@ Trajectory read_trajectory(const std::string& path) {
 }
 
 void write_trajectory(const std::string& path, const Trajectory& trajectory) {
-  write_file_atomically(path, render(trajectory));  // render validates before anything is touched
+  // Everything is validated before anything is touched.
+  std::string piece = header(trajectory);
+  for (size_t i = 0; i < trajectory.rows.size(); ++i) check_row(trajectory.rows[i], i);
+  write_file_atomically(path, [&](const ByteSink& sink) {
+    piece.reserve(kWritePiece + 256);
+    for (const TrajectoryRow& r : trajectory.rows) {
+      append_row(piece, r);
+      if (piece.size() >= kWritePiece) {
+        sink(piece);
+        piece.clear();
+      }
+    }
+    sink(piece);
+  });
 }
 
 }  // namespace kerf::formats

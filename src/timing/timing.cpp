@@ -280,6 +280,12 @@ std::vector<TrajectoryRow> TimeLaw::rows() const {
   std::vector<TrajectoryRow> out;
   if (segs_.empty()) return out;
   const double dt = cfg_.dt;
+  const size_t n = segs_.size();
+  // At most one grid row per dt of the whole time plus one per grid stretch (three a node),
+  // and two rows a node: reserved at once, the rows are written where they stay (at 10^5
+  // vertices, 37 MB that growing by doubling would copy and fault in twice over). Pages
+  // reserved beyond the last row are never touched, so they cost no memory.
+  out.reserve(static_cast<size_t>(nodes_.back().depart / dt) + 5 * (n + 1) + 1);
   // Grid rows at multiples of dt in (t0, t1), leaving out those within kSameTime of an end
   // that has a row of its own.
   auto grid = [&](double t0, double t1, bool row_at_t0, bool row_at_t1, auto&& make) {
@@ -290,7 +296,6 @@ std::vector<TrajectoryRow> TimeLaw::rows() const {
       out.push_back(make(t));
     }
   };
-  const size_t n = segs_.size();
   for (size_t j = 0; j <= n; ++j) {
     const Node& nd = nodes_[j];
     const Seg* before = j > 0 ? &segs_[j - 1] : nullptr;

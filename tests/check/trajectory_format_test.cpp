@@ -146,6 +146,32 @@ TEST(TrajectoryFormat, RoundTrip) {
   EXPECT_EQ(slurp(f), slurp(f2));
 }
 
+// A trajectory of several write pieces (a few MB) comes back row for row, with the rows at
+// the pieces' seams intact.
+TEST(TrajectoryFormat, ALargeTrajectoryIsWrittenWholeInPieces) {
+  TempDir d;
+  Trajectory tr = sample();
+  const TrajectoryRow first = tr.rows.front();
+  tr.rows.clear();
+  for (int i = 0; i < 60000; ++i) {
+    TrajectoryRow r = first;
+    r.t = 0.05 * i;
+    r.x = 1000.0 + 0.123456 * i;
+    r.section = i % 7;
+    tr.rows.push_back(r);
+  }
+  const std::string f = d.file("large.traj.csv");
+  write_trajectory(f, tr);
+  EXPECT_GT(slurp(f).size(), size_t{3} << 20);
+  const Trajectory back = read_trajectory(f);
+  ASSERT_EQ(back.rows.size(), tr.rows.size());
+  for (size_t i = 0; i < tr.rows.size(); ++i) {
+    EXPECT_NEAR(back.rows[i].t, tr.rows[i].t, 5.001e-7) << i;
+    EXPECT_NEAR(back.rows[i].x, tr.rows[i].x, 5.001e-7) << i;
+    EXPECT_EQ(back.rows[i].section, tr.rows[i].section) << i;
+  }
+}
+
 // What kerf writes, kerf reads: a plan that cuts nothing has no rows, and one with a single
 // row (a lone pilot hole) has one; both come back as written.
 TEST(TrajectoryFormat, NoRowsAndOneRowRoundTrip) {
