@@ -9,6 +9,8 @@
 namespace kerf::planner {
 namespace {
 
+using geometry::Point;
+
 double covered_within(const PlannerConfig& cfg) { return tuning::kCoverageMeasured * cfg.coverage_tol; }
 
 CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
@@ -24,23 +26,87 @@ CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
   return mask;
 }
 
+// A sample decided by the grid is this far (mm) from the tolerance: far beyond the rounding
+// of a point-segment distance, so the nearest-segment query would decide it the same way.
+constexpr double kDecidedMm = 1e-7;
+// Segments are filed in every cell their box, grown by the tolerance and this, meets.
+constexpr double kFiledBeyondMm = 1e-6;
+// Cell indices must fit 32 bits each; a path beyond that is left to the tree.
+constexpr double kMaxIndex = 2147483647.0;
+
+double segment_distance(Point q, const geometry::cgal::Segment& s) {
+  const Point d = s.b - s.a;
+  const double len2 = geometry::dot(d, d);
+  const double u = len2 > 0 ? std::clamp(geometry::dot(q - s.a, d) / len2, 0.0, 1.0) : 0.0;
+  return geometry::distance(q, s.a + u * d);
+}
+
+uint64_t cell_key(double fx, double fy) {
+  return (static_cast<uint64_t>(static_cast<int64_t>(fx) + 2147483648LL) << 32) |
+         static_cast<uint64_t>(static_cast<int64_t>(fy) + 2147483648LL);
+}
+
 }  // namespace
 
 PathCoverage::PathCoverage(const std::vector<PathRun>& path, const PlannerConfig& cfg) : cfg_(cfg) {
-  std::vector<geometry::cgal::Segment> segs;
   for (const PathRun& r : path)
-    for (size_t i = 1; i < r.points.size(); ++i) segs.push_back({r.points[i - 1].pose.p, r.points[i].pose.p});
-  tree_ = std::make_unique<geometry::cgal::SegmentTree>(std::move(segs));
+    for (size_t i = 1; i < r.points.size(); ++i) segs_.push_back({r.points[i - 1].pose.p, r.points[i].pose.p});
+  const double grow = covered_within(cfg_) + kFiledBeyondMm;
+  cell_ = tuning::kCoverageCellsPerTol * covered_within(cfg_);
+  gridded_ = cell_ > 0 && segs_.size() < (size_t{1} << 32);
+  // A long segment is filed piece by piece, each piece at most a cell long, so a diagonal
+  // link fills the cells along it, not its whole bounding box.
+  for (uint32_t i = 0; gridded_ && i < segs_.size(); ++i) {
+    const geometry::cgal::Segment& s = segs_[i];
+    const double pieces = std::max(1.0, std::ceil(geometry::distance(s.a, s.b) / cell_));
+    if (!(pieces < kMaxIndex)) gridded_ = false;
+    for (double j = 0; gridded_ && j < pieces; ++j) {
+      const Point a = s.a + (j / pieces) * (s.b - s.a), b = j + 1 < pieces ? s.a + ((j + 1) / pieces) * (s.b - s.a) : s.b;
+      gridded_ = file(i, a, b, grow);
+    }
+  }
+  if (!gridded_) buckets_ = {};
+  std::sort(buckets_.begin(), buckets_.end(),
+            [](const Bucket& a, const Bucket& b) { return a.cell < b.cell || (a.cell == b.cell && a.segment < b.segment); });
 }
 
 PathCoverage::~PathCoverage() = default;
 
+bool PathCoverage::file(uint32_t segment, Point a, Point b, double grow) {
+  const double x0 = std::floor((std::min(a.x, b.x) - grow) / cell_), x1 = std::floor((std::max(a.x, b.x) + grow) / cell_);
+  const double y0 = std::floor((std::min(a.y, b.y) - grow) / cell_), y1 = std::floor((std::max(a.y, b.y) + grow) / cell_);
+  if (!(std::abs(x0) < kMaxIndex && std::abs(x1) < kMaxIndex && std::abs(y0) < kMaxIndex && std::abs(y1) < kMaxIndex))
+    return false;
+  for (double fx = x0; fx <= x1; ++fx)
+    for (double fy = y0; fy <= y1; ++fy) buckets_.push_back({cell_key(fx, fy), segment});
+  return true;
+}
+
+bool PathCoverage::exactly_covered(Point q, double tol) const {
+  if (!tree_) tree_ = std::make_unique<geometry::cgal::SegmentTree>(segs_);
+  return tree_->nearest(q).distance <= tol;
+}
+
+bool PathCoverage::covered(Point q, double tol) const {
+  if (!gridded_) return exactly_covered(q, tol);
+  const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
+  if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) return exactly_covered(q, tol);
+  const uint64_t key = cell_key(fx, fy);
+  auto it = std::lower_bound(buckets_.begin(), buckets_.end(), key, [](const Bucket& b, uint64_t k) { return b.cell < k; });
+  double nearest = INFINITY;
+  for (; it != buckets_.end() && it->cell == key; ++it) {
+    nearest = std::min(nearest, segment_distance(q, segs_[it->segment]));
+    if (nearest <= tol - kDecidedMm) return true;
+  }
+  if (nearest > tol + kDecidedMm) return false;  // no segment in the cell is within tol
+  return exactly_covered(q, tol);
+}
+
 CoverageMask PathCoverage::mask(const Curve& curve) const {
   CoverageMask mask = empty_mask(curve, cfg_);
-  if (tree_->empty()) return mask;
+  if (segs_.empty()) return mask;
   const double tol = covered_within(cfg_);
-  for (size_t k = 0; k < mask.covered.size(); ++k)
-    mask.covered[k] = tree_->nearest(mask.at[k]).distance <= tol;
+  for (size_t k = 0; k < mask.covered.size(); ++k) mask.covered[k] = covered(mask.at[k], tol);
   return mask;
 }
 

@@ -3,16 +3,14 @@
 // Not here: deciding what to do about the uncovered stretches.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "geometry/cgal/segment_tree.hpp"
 #include "planner/config.hpp"
 #include "planner/curve.hpp"
 #include "planner/plan.hpp"
-
-namespace kerf::geometry::cgal {
-class SegmentTree;
-}
 
 namespace kerf::planner {
 
@@ -23,10 +21,13 @@ struct CoverageMask {
   double s_of(size_t k) const { return step * static_cast<double>(k); }
 };
 
-// The blade's whole path as one segment tree, asked for the coverage of each loop in turn.
-// Build it once per path: a tree per loop made the sheet of 200 parts (600 loops) spend
-// minutes rebuilding the same tree (docs/performance.md). Usage: PathCoverage cov(path, cfg);
-// then cov.mask(curve) for every loop. It does not follow later changes to the path.
+// The blade's whole path, asked for the coverage of each loop in turn. Build it once per
+// path: a structure per loop made the sheet of 200 parts (600 loops) spend minutes rebuilding
+// the same one (docs/performance.md). The path's segments sit in a bucket grid of cells about
+// the tolerance wide, so a sample looks only at the few segments near it; the nearest-segment
+// tree, which decides the rare sample within rounding of the tolerance, is built only then.
+// Usage: PathCoverage cov(path, cfg); then cov.mask(curve) for every loop. It does not follow
+// later changes to the path.
 class PathCoverage {
  public:
   PathCoverage(const std::vector<PathRun>& path, const PlannerConfig& cfg);
@@ -36,7 +37,21 @@ class PathCoverage {
   CoverageMask mask(const Curve& curve) const;
 
  private:
-  std::unique_ptr<geometry::cgal::SegmentTree> tree_;
+  // Whether some segment is within tol of q, as the nearest-segment query would say.
+  bool covered(geometry::Point q, double tol) const;
+  bool exactly_covered(geometry::Point q, double tol) const;
+  // Files the piece [a, b] of a segment in every cell within `grow` of its box; false when a
+  // cell index would not fit.
+  bool file(uint32_t segment, geometry::Point a, geometry::Point b, double grow);
+  struct Bucket {
+    uint64_t cell;
+    uint32_t segment;
+  };
+  std::vector<geometry::cgal::Segment> segs_;
+  std::vector<Bucket> buckets_;  // sorted by cell: every cell a segment comes within tol of
+  double cell_ = 0.0;
+  bool gridded_ = false;  // false: every sample asks the tree
+  mutable std::unique_ptr<geometry::cgal::SegmentTree> tree_;  // built when first needed
   PlannerConfig cfg_;
 };
 

@@ -154,4 +154,11 @@ inline constexpr double kDepthCellsMm[] = {16.0, 4.0, 1.0};
 // Pinned by: WasteMap.ProbesAnswerAsOneQueryPerPoint, the byte-identical plans as above.
 inline constexpr int kDepthMemoBits = 12;
 
+// Coverage (coverage.hpp): the path's segments are filed in square cells this many times the
+// coverage tolerance wide. Wider cells hold more segments to test per sample, narrower ones
+// file each segment in more cells; speed only, a sample the grid cannot decide within rounding
+// goes to the nearest-segment query.
+// Pinned by: Coverage.GridAnswersAsThePointSegmentDistances, the byte-identical plans as above.
+inline constexpr double kCoverageCellsPerTol = 16.0;
+
 }  // namespace kerf::planner::tuning

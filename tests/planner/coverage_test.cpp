@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "planner/coverage.hpp"
 #include "planner/curve.hpp"
@@ -29,4 +30,40 @@ TEST(Coverage, IsMeasuredOnTheDrawnCurveNotItsFillets) {
   EXPECT_TRUE(covered_at(100.0));   // straight: the model is the drawing
   EXPECT_FALSE(covered_at(263.0));  // the vertex itself is 0.2 + up to 0.125 mm away
   EXPECT_TRUE(covered_at(400.0));
+}
+
+// The bucket grid decides each sample as the distance to every segment of the path does:
+// a wandering path (retraced in places, with repeated points) and a loop it crosses and
+// grazes, at every sample of the loop, against the tolerance kerf measures coverage at.
+TEST(Coverage, GridAnswersAsThePointSegmentDistances) {
+  planner::PlannerConfig cfg;
+  const double tol = 0.9 * cfg.coverage_tol;
+  geometry::Polyline ring;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 2.0 * std::numbers::pi * k / 400.0;
+    ring.push_back({60.0 * std::cos(t) * (1.0 + 0.1 * std::cos(5 * t)), 60.0 * std::sin(t) * (1.0 + 0.1 * std::cos(5 * t))});
+  }
+  const planner::Curve curve(ring, cfg.waste_tol, 0.5 * cfg.coverage_tol, cfg.corner_angle);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  planner::PathRun run;
+  for (double s = 0.0; s < curve.length(); s += 1.0) {
+    const geometry::Point p = curve.drawn_point_at(s) + geometry::Point{jitter(rng), jitter(rng)};
+    run.points.push_back({{p, 0.0}, 0.0});
+    if (s > 100.0 && s < 101.0) run.points.push_back({{p, 0.0}, 0.0});  // a repeated point
+  }
+  for (size_t i = run.points.size() / 2; i-- > run.points.size() / 3;) run.points.push_back(run.points[i]);
+  const planner::CoverageMask mask = planner::coverage_mask({run}, curve, cfg);
+  std::vector<geometry::Point> path;
+  for (const auto& p : run.points) path.push_back(p.pose.p);
+  std::vector<bool> brute(mask.at.size(), false);
+  for (size_t k : planner::near_polyline(mask.at, path, tol)) brute[k] = true;
+  size_t covered = 0;
+  for (size_t k = 0; k < brute.size(); ++k) {
+    EXPECT_EQ(mask.covered[k], brute[k]) << "sample " << k;
+    covered += brute[k];
+  }
+  // Both answers occur, so the comparison means something.
+  EXPECT_GT(covered, brute.size() / 4);
+  EXPECT_LT(covered, brute.size() * 3 / 4);
 }
