@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "planner/coverage.hpp"
@@ -59,6 +60,94 @@ std::string why_unreachable(const Unreachable& u, const Curve& c, const LoopSect
   return why;
 }
 
+// Bounds from the distance being 1-Lipschitz keep this far (mm) from their threshold, clear
+// of the distance query's rounding.
+constexpr double kRoundingMm = 1e-9;
+
+// The remedy's fan: points at radii `radii` along directions `dirs` from `from`, searched
+// radius by radius, each radius across the fan (the order decides between equal points).
+// Every point is `from + r * dir` computed the one way, so each search sees the same points.
+struct Fan {
+  Point from;
+  std::vector<Point> dirs;
+  std::vector<double> radii;
+  Point at(size_t ri, size_t t) const { return from + radii[ri] * dirs[t]; }
+};
+
+Fan remedy_fan(Point mid, double heading, double rmin) {
+  Fan f{mid, {}, {}};
+  const Point n{std::sin(heading), -std::cos(heading)};
+  for (int turn = -tuning::kRemedyFanSteps; turn <= tuning::kRemedyFanSteps; ++turn) {
+    const double ang = turn * tuning::kRemedyFanStep;
+    f.dirs.push_back({n.x * std::cos(ang) - n.y * std::sin(ang), n.x * std::sin(ang) + n.y * std::cos(ang)});
+  }
+  const double step = std::max(1.0, rmin / tuning::kRemedyStepsPerRmin);
+  for (double r = 1.0; r <= tuning::kRemedyReachRmin * rmin; r += step) f.radii.push_back(r);
+  return f;
+}
+
+// The straight way out along one ray. If the way from the fan's origin to a waste point P
+// of the ray leaves the waste, so does the way to every waste point beyond P: [from, P] is
+// part of it, cut at the same crossings, and the piece that went too deep into material is
+// not the last one (the last piece ends at P, in waste, and meets no boundary inside). So
+// a ray is closed for good at the first such point (the radius index `closed_from`), and a
+// way that stays in waste to P vouches for P's whole clearance disc: a further waste point
+// within it is reached by the same pieces, the last one longer and still in waste.
+struct RayWay {
+  size_t closed_from = SIZE_MAX;
+  Point vouched{};             // a waste point the way reaches, and
+  double vouched_radius = 0;   // its clearance: the points within it are reached too
+  bool crossed_material = false;  // a point in material was seen since `vouched`
+  bool reaches(Point q) const { return geometry::distance(q, vouched) < vouched_radius; }
+  void reached(Point q, double clearance) {
+    vouched = q;
+    vouched_radius = clearance * kClearanceShrink;
+    crossed_material = false;
+  }
+  // kClearanceShrink keeps the disc inside the distance query's rounding.
+  static constexpr double kClearanceShrink = 1.0 - 1e-9;
+};
+
+// Whether the way to waste point q (depth d < 0), radius index ri of the ray, stays in waste.
+bool way_in_waste(RayWay& way, const Fan& fan, size_t ri, Point q, double d, const WasteMap& waste) {
+  if (way.reaches(q)) {
+    way.reached(q, -d);
+    return true;
+  }
+  if (!waste.segment_in_waste(fan.from, q)) {
+    way.closed_from = ri;
+    return false;
+  }
+  way.reached(q, -d);
+  return true;
+}
+
+// The first point of the fan, in its order, with room for the disc and a straight way there
+// in waste: the old search stops at it, whatever it found before. Most points are told to
+// have no such room by a cell of the depth grid, without a query of their own, and the
+// clearance grows by at most the distance moved: from a bound at one point of a ray, the
+// next points that could not reach `need` are passed over.
+std::optional<Point> first_with_room(const Fan& fan, const WasteMap& waste, double need, std::vector<RayWay>& ways) {
+  struct Cap {
+    double r = 0.0, clearance = INFINITY;  // clearance <= this at radius r
+  };
+  std::vector<Cap> caps(fan.dirs.size());
+  for (size_t ri = 0; ri < fan.radii.size(); ++ri)
+    for (size_t t = 0; t < fan.dirs.size(); ++t) {
+      RayWay& way = ways[t];
+      const double r = fan.radii[ri];
+      if (ri >= way.closed_from || caps[t].clearance + (r - caps[t].r + kRoundingMm) < need) continue;
+      const Point q = fan.at(ri, t);
+      const WasteMap::DepthBounds b = waste.depth_bounds(q, -need);
+      caps[t] = {r, -b.lo};
+      if (b.lo > -need) continue;  // clearance below need, or material
+      const double d = waste.depth(q);
+      if (-d < need) continue;
+      if (way_in_waste(way, fan, ri, q, d, waste)) return q;
+    }
+  return std::nullopt;
+}
+
 // What the remedy search already knows about the points further out along one ray of its
 // fan, from the last point it evaluated there. The distance to the boundary changes by at
 // most the distance moved, so
@@ -66,65 +155,67 @@ std::string why_unreachable(const Unreachable& u, const Curve& c, const LoopSect
 //   within d are in material too, and would be passed over;
 // - a point in waste at clearance c has none above c + t at distance t: while that stays
 //   below the best clearance found, no point there could be chosen.
-// - once the straight way out to a point crosses material, the way to every point beyond
-//   crosses the same material: the ray is closed.
 // Skipping those points gives the same remedy as evaluating every one, for a fraction of
 // the queries (the sheet of 200 parts spent seconds here: docs/performance.md).
 struct RayBound {
   double r = 0.0;               // where the last evaluated point was
   double in_material = -1.0;    // its depth when in material, else < 0
   double clearance = INFINITY;  // its clearance when in waste, else infinite
-  bool closed = false;
-  // kRoundingMm keeps the bounds clear of the distance query's rounding.
-  static constexpr double kRoundingMm = 1e-9;
   bool skips(double r2, double best_clear) const {
     const double moved = r2 - r + kRoundingMm;
-    return closed || moved < in_material || clearance + moved < best_clear;
+    return moved < in_material || clearance + moved < best_clear;
   }
 };
+
+// No point has room for the disc: the roomiest point with a straight way out, the first in
+// the fan's order among equals. A ray whose way crossed material is tested again at its next
+// waste point, so it is closed there, not searched to the end of its reach.
+std::optional<Point> roomiest(const Fan& fan, const WasteMap& waste, std::vector<RayWay>& ways, double& best_clear) {
+  best_clear = -1;
+  std::optional<Point> best;
+  std::vector<RayBound> rays(fan.dirs.size());
+  for (size_t ri = 0; ri < fan.radii.size(); ++ri) {
+    const double r = fan.radii[ri];
+    for (size_t t = 0; t < fan.dirs.size(); ++t) {
+      RayBound& ray = rays[t];
+      RayWay& way = ways[t];
+      if (ri >= way.closed_from || ray.skips(r, best_clear)) continue;
+      const Point q = fan.at(ri, t);
+      const double d = waste.depth(q);
+      ray = d >= 0 ? RayBound{r, d, INFINITY} : RayBound{r, -1.0, -d};
+      if (d >= 0) {
+        way.crossed_material = true;
+        continue;
+      }
+      // In waste, -depth is the clearance (the same nearest-edge query): a point that could
+      // not be the roomiest needs no straight-line test, unless the ray may be closed here.
+      const bool candidate = -d > best_clear;
+      if (!candidate && !way.crossed_material) continue;
+      if (!way_in_waste(way, fan, ri, q, d, waste) || !candidate) continue;
+      best_clear = -d;
+      best = q;
+    }
+  }
+  return best;
+}
 
 // Remedy: the nearest point in the same waste (straight there without crossing material)
 // with room for a 2*Rmin disc, searched in a fan about the normal; else the roomiest.
 void propose_remedy(Unreachable& u, const Curve& c, const WasteMap& waste, double rmin) {
-  const Point mid = c.point_at(u.s0 + 0.5 * u.length);
-  const double th = c.heading_at(u.s0 + 0.5 * u.length);
-  const Point n{std::sin(th), -std::cos(th)};
-  const double need = 2.0 * rmin;
-  double best_clear = -1;
-  Point best{};
-  bool found = false;
-  const double step = std::max(1.0, rmin / tuning::kRemedyStepsPerRmin);
-  std::vector<RayBound> rays(2 * tuning::kRemedyFanSteps + 1);
-  for (double r = 1.0; r <= tuning::kRemedyReachRmin * rmin && !found; r += step) {
-    for (int turn = -tuning::kRemedyFanSteps; turn <= tuning::kRemedyFanSteps && !found; ++turn) {
-      RayBound& ray = rays[static_cast<size_t>(turn + tuning::kRemedyFanSteps)];
-      if (ray.skips(r, best_clear)) continue;
-      const double ang = turn * tuning::kRemedyFanStep;
-      const Point dir{n.x * std::cos(ang) - n.y * std::sin(ang), n.x * std::sin(ang) + n.y * std::cos(ang)};
-      const Point q = mid + r * dir;
-      const double d = waste.depth(q);
-      ray = d >= 0 ? RayBound{r, d, INFINITY} : RayBound{r, -1.0, -d};
-      // In waste, -depth is the clearance (the same nearest-edge query): a point that could
-      // neither be the roomiest nor have room for the disc needs no straight-line test.
-      if (d >= 0 || (-d <= best_clear && -d < need)) continue;
-      if (!waste.segment_in_waste(mid, q)) {
-        ray.closed = true;
-        continue;
-      }
-      const double clear = -d;
-      if (clear > best_clear) {
-        best_clear = clear;
-        best = q;
-      }
-      if (clear >= need) found = true;
-    }
+  const Fan fan = remedy_fan(c.point_at(u.s0 + 0.5 * u.length), c.heading_at(u.s0 + 0.5 * u.length), rmin);
+  std::vector<RayWay> ways(fan.dirs.size());
+  if (const std::optional<Point> room = first_with_room(fan, waste, 2.0 * rmin, ways)) {
+    u.pilot_hole = *room;
+    u.relief_cut = {fan.from, *room};
+    return;
   }
-  if (best_clear <= 0) return;
-  u.pilot_hole = best;
-  u.relief_cut = {mid, best};
-  if (!found)
-    u.reason += "; no 2*Rmin disc fits nearby (largest clearance " + std::to_string(static_cast<int>(best_clear)) +
-                " mm)";
+  double best_clear = -1;
+  const std::optional<Point> best = roomiest(fan, waste, ways, best_clear);
+  if (!best || best_clear <= 0) return;
+  u.pilot_hole = *best;
+  u.relief_cut = {fan.from, *best};
+  u.reason += "; no 2*Rmin disc fits nearby (largest clearance " + std::to_string(static_cast<int>(best_clear)) +
+              " mm)";
 }
 
 Unreachable stretch_of(int loop, const Curve& c, const CoverageMask& mask, const Stretch& st) {

@@ -64,13 +64,14 @@ double WasteMap::exact_depth(Point q) const {
 // rounding of the depths and distances it adds.
 constexpr double kBoundMargin = 1e-6;
 
-bool WasteMap::beyond_tol(Point q) const {
-  if (const double* d = memo_->find(q)) return *d > tol_;  // known: no cell to fill
+WasteMap::DepthBounds WasteMap::depth_bounds(Point q, double level) const {
+  if (tree_->empty()) return {-INFINITY, -INFINITY};
+  if (const double* d = memo_->find(q)) return {*d, *d};  // known: no cell to fill
   const DepthGrid::Bound b =
-      grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
-  if (b.lo > tol_ + kBoundMargin) return true;
-  if (b.hi < tol_ - kBoundMargin) return false;
-  return depth(q) > tol_;
+      grid_->bound(q, level - kBoundMargin, level + kBoundMargin, [this](Point c) { return depth(c); });
+  if (b.lo > level + kBoundMargin || b.hi < level - kBoundMargin) return {b.lo, b.hi};
+  const double d = depth(q);
+  return {d, d};
 }
 
 bool WasteMap::segment_in_waste(Point a, Point b) const {

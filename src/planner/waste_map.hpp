@@ -31,6 +31,13 @@ class WasteMap {
   // Unsigned distance to the nearest boundary (mm).
   double clearance(geometry::Point q) const;
   bool in_waste(geometry::Point q) const { return !beyond_tol(q); }
+  // Bounds lo <= depth(q) <= hi that decide depth(q) > level: from the grid when a cell
+  // decides it (no nearest-edge query of q's own), else lo = hi = the exact depth.
+  struct DepthBounds {
+    double lo, hi;
+  };
+  DepthBounds depth_bounds(geometry::Point q, double level) const;
+  bool deeper_than(geometry::Point q, double level) const { return depth_bounds(q, level).lo > level; }
   // True when the segment never goes deeper than tol into material.
   bool segment_in_waste(geometry::Point a, geometry::Point b) const;
   bool polyline_in_waste(const std::vector<geometry::Point>& pts) const;
@@ -40,8 +47,7 @@ class WasteMap {
   double tolerance() const { return tol_; }
 
  private:
-  // depth(q) > tol, from the grid when it decides, else from the exact depth.
-  bool beyond_tol(geometry::Point q) const;
+  bool beyond_tol(geometry::Point q) const { return deeper_than(q, tol_); }
   double exact_depth(geometry::Point q) const;
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop
