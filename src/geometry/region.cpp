@@ -122,6 +122,13 @@ std::vector<SourceLoop> filled_region(std::vector<SourceLoop> loops, cgal::RingC
     }
   }
   std::vector<SourceLoop> out;
+  // One element's boundary by nesting is already the union's: its loops meet nowhere, run with
+  // the region on their left from their first edge, in that edge's order, which is what the
+  // nesting would give again.
+  if (groups.size() == 1 && known == cgal::RingContacts::None) {
+    for (size_t i = 0; i < rings.size(); ++i) out.push_back({std::move(rings[i]), std::move(names[i])});
+    return out;
+  }
   for (cgal::WindingLoop& w : cgal::winding_boundary(rings, WindingRule::Positive, known)) {
     std::string origin = w.source >= 0 ? names[static_cast<size_t>(w.source)] : "filled region";
     out.push_back({std::move(w.points), std::move(origin)});

@@ -83,6 +83,16 @@ TEST(WindingBoundary, NestingForRingsThatDoNotMeetGivesTheArrangementsLoops) {
         EXPECT_EQ(fast[i].source, exact[i].source);
         EXPECT_EQ(fast[i].points, exact[i].points);
       }
+      // The boundary is its own union (region.cpp takes one element's loops as they are): the
+      // arrangement of those loops under Positive gives them back, in order, from the same start.
+      std::vector<Polyline> loops;
+      for (const auto& w : fast) loops.push_back(w.points);
+      const auto again = winding_boundary(loops, WindingRule::Positive, RingContacts::Unknown);
+      ASSERT_EQ(again.size(), loops.size());
+      for (size_t i = 0; i < loops.size(); ++i) {
+        EXPECT_EQ(again[i].source, static_cast<int>(i));
+        EXPECT_EQ(again[i].points, loops[i]);
+      }
     }
     ++checked;
   }
