@@ -192,7 +192,7 @@ class Scanner {
         fail_record(std::string(what) + " on line " + std::to_string(line) +
                     " comes before their count (group " + std::to_string(c) + ")");
     };
-    if (r.type == "LWPOLYLINE") {
+    if (counted_ == Counted::LwPolyline) {
       if (code == 90) {
         if (r.n10 > 0) fail_record("vertex count (group 90) after the vertices");
         declare(90);
@@ -201,7 +201,7 @@ class Scanner {
         if (code == 10) ++r.n10;
         if (code == 42 && r.n10 == 0) fail_record("bulge (group 42) before the first vertex");
       }
-    } else if (r.type == "SPLINE") {
+    } else if (counted_ == Counted::Spline) {
       switch (code) {
         case 72: declare(72); break;
         case 73: declare(73); break;
@@ -214,7 +214,7 @@ class Scanner {
         case 21: case 31: need(74, "fit points"); break;
         default: break;
       }
-    } else if (r.type == "LEADER") {
+    } else if (counted_ == Counted::Leader) {
       if (code == 76) declare(76);
       if (code == 10 || code == 20 || code == 30) {
         need(76, "vertices");
@@ -233,8 +233,8 @@ class Scanner {
         fail_record("declares " + std::to_string(declared) + " " + what + " (group " +
                     std::to_string(c) + ") but has " + std::to_string(actual));
     };
-    if (r.type == "LWPOLYLINE") check(90, r.n10, "vertices");
-    if (r.type == "SPLINE") {
+    if (counted_ == Counted::LwPolyline) check(90, r.n10, "vertices");
+    if (counted_ == Counted::Spline) {
       check(72, r.n40, "knots");
       check(73, r.n10, "control points");
       if (r.declared.count(74)) check(74, r.n11, "fit points");
@@ -242,7 +242,7 @@ class Scanner {
         fail_record("has " + std::to_string(r.n41) + " weights for " + std::to_string(r.n10) +
                     " control points");
     }
-    if (r.type == "LEADER") check(76, r.n10, "vertices");
+    if (counted_ == Counted::Leader) check(76, r.n10, "vertices");
   }
 
   void start_record(std::string_view value, size_t line) {
@@ -272,6 +272,10 @@ class Scanner {
     }
     if (scan_.records.size() >= kMaxRecords)
       fail_line(line, "more than " + std::to_string(kMaxRecords) + " entities and table records (kerf's limit)");
+    counted_ = type == "LWPOLYLINE" ? Counted::LwPolyline
+               : type == "SPLINE"   ? Counted::Spline
+               : type == "LEADER"   ? Counted::Leader
+                                    : Counted::None;
     Record& r = scan_.records.emplace_back();
     r.type = type;
     r.line = line;
@@ -324,6 +328,9 @@ class Scanner {
   bool expect_section_name_ = false;
   bool eof_ = false;
   std::optional<size_t> current_;
+  // The current record's type among those with counted arrays, so that each group does not
+  // compare the type's name again.
+  enum class Counted { None, LwPolyline, Spline, Leader } counted_ = Counted::None;
   std::optional<size_t> block_;
   std::vector<std::pair<size_t, size_t>> block_of_;  // (entity record, BLOCK record)
 };
