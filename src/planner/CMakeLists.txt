@@ -2,6 +2,7 @@
 kerf_library(kerf_planner
   SOURCES
     dubins.cpp
+    dubins_turn.cpp
     plan.cpp
     curve.cpp
     waste_map.cpp

@@ -373,10 +373,17 @@ std::vector<DubinsPath> all_dubins_paths(Pose from, Pose to, double rho) {
   return out;
 }
 
-DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho) {
-  const Local g = to_local(from, to, rho);
+namespace {
+
+constexpr unsigned kAllWordsMask = (1u << kAllDubinsWords.size()) - 1;
+
+// The words of `solve_mask` (bits as in dubins_turn_beyond_pi) that connect the poses and
+// turn at most max_turn, shortest first, equal lengths in kAllDubinsWords order.
+DubinsSolutions solutions_by_length(const Local& g, double rho, unsigned solve_mask, double max_turn) {
   DubinsSolutions out;
-  for (const DubinsWord word : kAllDubinsWords) {
+  for (std::size_t k = 0; k < kAllDubinsWords.size(); ++k) {
+    if (!(solve_mask & (1u << k))) continue;
+    const DubinsWord word = kAllDubinsWords[k];
     const Tpq w = solve(g, word);
     if (!w.ok) continue;
     DubinsSolution& s = out.words[out.count++];
@@ -391,6 +398,7 @@ DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho) {
     }
     s.length = lengths[0] + lengths[1] + lengths[2];
     s.turn = turn;
+    if (!(turn <= max_turn)) --out.count;
   }
   // Stable insertion sort (std::sort here trips GCC 12's -Warray-bounds): equal lengths
   // keep word order, as std::sort of six paths does (an insertion sort below 16 elements).
@@ -398,6 +406,19 @@ DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho) {
     for (std::size_t j = i; j > 0 && out.words[j].length < out.words[j - 1].length; --j)
       std::swap(out.words[j], out.words[j - 1]);
   return out;
+}
+
+}  // namespace
+
+DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho) {
+  return solutions_by_length(to_local(from, to, rho), rho, kAllWordsMask, INFINITY);
+}
+
+DubinsSolutions dubins_solutions_within_turn(const TrigPose& from, const TrigPose& to, double rho,
+                                             double max_turn) {
+  const unsigned skip = max_turn <= kPi ? dubins_turn_beyond_pi(from, to, rho) : 0u;
+  if (skip == kAllWordsMask) return {};
+  return solutions_by_length(to_local(from.pose, to.pose, rho), rho, kAllWordsMask & ~skip, max_turn);
 }
 
 DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution) {

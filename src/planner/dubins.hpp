@@ -94,6 +94,25 @@ DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho);
 // The path of one solution from `from`: the same path all_dubins_paths builds for that word.
 DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution);
 
+// A pose with its heading's sine and cosine, for callers that pair the same poses many times.
+struct TrigPose {
+  Pose pose;
+  double sn = 0.0, cs = 1.0;
+  TrigPose() = default;
+  explicit TrigPose(Pose p);
+};
+// Bit i set (i indexing kAllDubinsWords): word i, if it connects the poses at all, turns
+// (sum of |sweep|) more than pi. Decided by a few multiplications and square roots from
+// the headings' sines and cosines, with margins far above their rounding; a word it cannot
+// decide clearly keeps its bit clear. 0 for far or huge inputs (see dubins.cpp).
+unsigned dubins_turn_beyond_pi(const TrigPose& from, const TrigPose& to, double rho);
+// The solutions of dubins_solutions_by_length(from, to, rho) whose turn is at most
+// max_turn, in the same order, carrying the same doubles. With max_turn <= pi the words
+// dubins_turn_beyond_pi excludes are never solved: pairs that only loops join cost no
+// atan2 or sincos.
+DubinsSolutions dubins_solutions_within_turn(const TrigPose& from, const TrigPose& to, double rho,
+                                             double max_turn);
+
 // Pose at arc length s along the path (s clamped to [0, length]); heading unwrapped from
 // path.start.theta.
 Pose pose_at(const DubinsPath& path, double s);

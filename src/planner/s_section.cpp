@@ -41,6 +41,7 @@ class SSolver {
     size_t anchor, pos;
     long parent = -1;
     size_t parent_pose = 0;
+    TrigPose trig = TrigPose(at);
   };
   struct Chosen {
     size_t anchor, pos;
@@ -136,10 +137,11 @@ std::optional<SSolver::Candidate> SSolver::first_feasible(std::vector<Candidate>
 
 // Dubins paths from every origin within reach; `max_turn` (rad) drops loops.
 void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const {
+  const TrigPose to(goal);
   for (size_t oi = 0; oi < origins_.size(); ++oi) {
     if (geometry::distance(origins_[oi].at.p, goal.p) > reach_) continue;
-    for (const DubinsSolution& w : dubins_solutions_by_length(origins_[oi].at, goal, cfg_.rmin))
-      if (w.turn <= max_turn) out.push_back({oi, {}, w.length, w});
+    for (const DubinsSolution& w : dubins_solutions_within_turn(origins_[oi].trig, to, cfg_.rmin, max_turn))
+      out.push_back({oi, {}, w.length, w});
   }
 }
 
