@@ -19,6 +19,16 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// geometry::distance(a, b) > r, decided by the squared distance where that is clearly on
+// one side (the relative margin is far above its rounding), by the hypot itself near r.
+bool farther_than(Point a, Point b, double r) {
+  const double dx = a.x - b.x, dy = a.y - b.y, d2 = dx * dx + dy * dy, r2 = r * r;
+  constexpr double kMargin = 1e-9;
+  if (d2 > r2 * (1.0 + kMargin)) return true;
+  if (d2 < r2 * (1.0 - kMargin)) return false;
+  return geometry::distance(a, b) > r;
+}
+
 // Chooses branches for one S run (see s_section.hpp). The curve of the run is sampled at a
 // fine spacing; a branch covers the fine points its path passes within `cover` of.
 class SSolver {
@@ -56,7 +66,7 @@ class SSolver {
   void choose(const Candidate& c);
   std::optional<Candidate> first_feasible(std::vector<Candidate>& cands, size_t max_tries) const;
   void dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const;
-  std::optional<Candidate> pass_candidate(double s, int dir);
+  std::optional<Candidate> pass_candidate(double s, int dir, double kq, const Pose& along);
   std::vector<Candidate> arcs_to(size_t i) const;
   std::vector<Candidate> candidates_for(size_t i);
   // Tangent points of passes are tried this far apart (mm).
@@ -139,7 +149,7 @@ std::optional<SSolver::Candidate> SSolver::first_feasible(std::vector<Candidate>
 void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const {
   const TrigPose to(goal);
   for (size_t oi = 0; oi < origins_.size(); ++oi) {
-    if (geometry::distance(origins_[oi].at.p, goal.p) > reach_) continue;
+    if (farther_than(origins_[oi].at.p, goal.p, reach_)) continue;
     for (const DubinsSolution& w : dubins_solutions_within_turn(origins_[oi].trig, to, cfg_.rmin, max_turn))
       out.push_back({oi, {}, w.length, w});
   }
@@ -147,11 +157,11 @@ void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out,
 
 // A pass tangent at s in direction dir, if the curve bends towards the material there
 // tighter than Rmin: the approach from the nearest origin and the circle past s.
-std::optional<SSolver::Candidate> SSolver::pass_candidate(double s, int dir) {
-  const Curve& curve = *in_.curve;
-  const double kq = curve.curvature_at(s, 0.5 * in_.step);  // material on the left: + = convex
+// kq = curve.curvature_at(s, 0.5 * step) (material on the left: + = convex), `along` the
+// curve's pose at s.
+std::optional<SSolver::Candidate> SSolver::pass_candidate(double s, int dir, double kq, const Pose& along) {
   if (kq * cfg_.rmin <= tuning::kHysteresis) return std::nullopt;
-  const Pose at{curve.point_at(s), curve.heading_at(s) + (dir < 0 ? kPi : 0.0)};
+  const Pose at{along.p, along.theta + (dir < 0 ? kPi : 0.0)};
   // A pass that needs more than half a turn to line up is a loop in waste: that stretch is
   // a pilot hole's job, not a branch's.
   std::vector<Candidate> cands;
@@ -175,7 +185,7 @@ std::vector<SSolver::Candidate> SSolver::arcs_to(size_t i) const {
   const Point q = fine_[i];
   std::vector<Candidate> cands;
   for (size_t oi = 0; oi < origins_.size(); ++oi) {
-    if (geometry::distance(origins_[oi].at.p, q) > reach_) continue;
+    if (farther_than(origins_[oi].at.p, q, reach_)) continue;
     if (auto arc = tangent_arc(origins_[oi].at, q, cfg_.rmin)) cands.push_back({oi, {as_path(*arc)}, arc->length});
   }
   std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
@@ -189,14 +199,21 @@ std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
   const double s_i = s_of(i);
   const double pass_stride = this->pass_stride();
   const double window = tuning::kPassSearchRmin * cfg_.rmin;
+  // The widest half-width a pass can have, at the least curvature over the hysteresis (with
+  // a margin far above the rounding of `half`): tangent points farther out are skipped
+  // before their curvature is computed.
+  const double widest = tuning::kPassWindowHalfWidths * std::sqrt(2.0 * cover_ * cfg_.rmin / (tuning::kHysteresis - 1.0)) *
+                        (1.0 + 1e-6);
   for (double s = std::max(0.0, s_i - s_begin_ - window); s <= std::min(s_len_, s_i - s_begin_ + window);
        s += pass_stride) {
+    if (std::abs(s_begin_ + s - s_i) > widest) continue;
     const double kq = curve.curvature_at(s_begin_ + s, 0.5 * in_.step);
     if (kq * cfg_.rmin <= tuning::kHysteresis) continue;
     const double half = std::sqrt(2.0 * cover_ / (kq - 1.0 / cfg_.rmin));
     if (std::abs(s_begin_ + s - s_i) > tuning::kPassWindowHalfWidths * half) continue;
+    const Pose along{curve.point_at(s_begin_ + s), curve.heading_at(s_begin_ + s)};
     for (int dir : {1, -1})
-      if (auto c = pass_candidate(s_begin_ + s, dir)) cands.push_back(std::move(*c));
+      if (auto c = pass_candidate(s_begin_ + s, dir, kq, along)) cands.push_back(std::move(*c));
   }
   return cands;
 }
@@ -228,13 +245,18 @@ void SSolver::set_cover() {
     double cost;
   };
   std::vector<Option> pool;
-  for (double s = 0.0; s <= s_len_; s += pass_stride())
+  const Curve& curve = *in_.curve;
+  for (double s = 0.0; s <= s_len_; s += pass_stride()) {
+    const double kq = curve.curvature_at(s_begin_ + s, 0.5 * in_.step);
+    if (kq * cfg_.rmin <= tuning::kHysteresis) continue;
+    const Pose along{curve.point_at(s_begin_ + s), curve.heading_at(s_begin_ + s)};
     for (int dir : {1, -1})
-      if (auto c = pass_candidate(s_begin_ + s, dir)) {
+      if (auto c = pass_candidate(s_begin_ + s, dir, kq, along)) {
         std::vector<size_t> cov = covered_by(path_points(c->legs));
         const double cost = 2.0 * c->length + stop_cost_;
         if (!cov.empty()) pool.push_back({std::move(*c), std::move(cov), cost});
       }
+  }
   const size_t min_gain = std::max<size_t>(1, static_cast<size_t>(std::ceil(branch_pitch_ / fine_step_)));
   for (;;) {
     const Option* best = nullptr;
