@@ -1,6 +1,8 @@
 #include "planner/s_section.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -66,6 +68,16 @@ class SSolver {
   void choose(const Candidate& c);
   std::optional<Candidate> first_feasible(std::vector<Candidate>& cands, size_t max_tries) const;
   void dubins_from_origins(const Pose& goal, std::vector<Candidate>& out, double max_turn) const;
+  // What a tangent point at s (arc length on the curve) offers: its curvature, its pose,
+  // and per direction the pass there, for the first `origins` origins.
+  struct TangentPoint {
+    double kq = 0.0;
+    Pose along;
+    std::array<size_t, 2> origins{SIZE_MAX, SIZE_MAX};
+    std::array<std::optional<Candidate>, 2> pass;
+  };
+  TangentPoint& tangent_point(double s);
+  const std::optional<Candidate>& pass_at(TangentPoint& tp, double s, int dir);
   std::optional<Candidate> pass_candidate(double s, int dir, double kq, const Pose& along);
   std::vector<Candidate> arcs_to(size_t i) const;
   std::vector<Candidate> candidates_for(size_t i);
@@ -88,6 +100,10 @@ class SSolver {
   std::vector<Chosen> chosen_;
   // The circle past a tangent point does not depend on what is chosen: computed once.
   std::map<std::pair<long, int>, DubinsSegment> beyond_at_;
+  // Tangent points by their exact s: the same ones come back for every target near them
+  // (a target's grid starts at the run's start whenever the run is shorter than the search
+  // window), and a pass changes only when origins are added (they only ever are).
+  std::map<double, TangentPoint> tangent_points_;
 };
 
 SSolver::SSolver(const SSectionInput& in, const std::vector<BranchAnchor>& anchors, const PlannerConfig& cfg,
@@ -155,6 +171,25 @@ void SSolver::dubins_from_origins(const Pose& goal, std::vector<Candidate>& out,
   }
 }
 
+SSolver::TangentPoint& SSolver::tangent_point(double s) {
+  auto it = tangent_points_.find(s);
+  if (it != tangent_points_.end()) return it->second;
+  const Curve& curve = *in_.curve;
+  TangentPoint tp;
+  tp.kq = curve.curvature_at(s, 0.5 * in_.step);
+  if (tp.kq * cfg_.rmin > tuning::kHysteresis) tp.along = {curve.point_at(s), curve.heading_at(s)};
+  return tangent_points_.emplace(s, tp).first->second;
+}
+
+const std::optional<SSolver::Candidate>& SSolver::pass_at(TangentPoint& tp, double s, int dir) {
+  const size_t k = dir > 0 ? 0 : 1;
+  if (tp.origins[k] != origins_.size()) {
+    tp.pass[k] = pass_candidate(s, dir, tp.kq, tp.along);
+    tp.origins[k] = origins_.size();
+  }
+  return tp.pass[k];
+}
+
 // A pass tangent at s in direction dir, if the curve bends towards the material there
 // tighter than Rmin: the approach from the nearest origin and the circle past s.
 // kq = curve.curvature_at(s, 0.5 * step) (material on the left: + = convex), `along` the
@@ -194,7 +229,6 @@ std::vector<SSolver::Candidate> SSolver::arcs_to(size_t i) const {
 }
 
 std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
-  const Curve& curve = *in_.curve;
   std::vector<Candidate> cands = arcs_to(i);
   const double s_i = s_of(i);
   const double pass_stride = this->pass_stride();
@@ -207,13 +241,12 @@ std::vector<SSolver::Candidate> SSolver::candidates_for(size_t i) {
   for (double s = std::max(0.0, s_i - s_begin_ - window); s <= std::min(s_len_, s_i - s_begin_ + window);
        s += pass_stride) {
     if (std::abs(s_begin_ + s - s_i) > widest) continue;
-    const double kq = curve.curvature_at(s_begin_ + s, 0.5 * in_.step);
-    if (kq * cfg_.rmin <= tuning::kHysteresis) continue;
-    const double half = std::sqrt(2.0 * cover_ / (kq - 1.0 / cfg_.rmin));
+    TangentPoint& tp = tangent_point(s_begin_ + s);
+    if (tp.kq * cfg_.rmin <= tuning::kHysteresis) continue;
+    const double half = std::sqrt(2.0 * cover_ / (tp.kq - 1.0 / cfg_.rmin));
     if (std::abs(s_begin_ + s - s_i) > tuning::kPassWindowHalfWidths * half) continue;
-    const Pose along{curve.point_at(s_begin_ + s), curve.heading_at(s_begin_ + s)};
     for (int dir : {1, -1})
-      if (auto c = pass_candidate(s_begin_ + s, dir, kq, along)) cands.push_back(std::move(*c));
+      if (const auto& c = pass_at(tp, s_begin_ + s, dir)) cands.push_back(*c);
   }
   return cands;
 }
@@ -245,13 +278,11 @@ void SSolver::set_cover() {
     double cost;
   };
   std::vector<Option> pool;
-  const Curve& curve = *in_.curve;
   for (double s = 0.0; s <= s_len_; s += pass_stride()) {
-    const double kq = curve.curvature_at(s_begin_ + s, 0.5 * in_.step);
-    if (kq * cfg_.rmin <= tuning::kHysteresis) continue;
-    const Pose along{curve.point_at(s_begin_ + s), curve.heading_at(s_begin_ + s)};
+    TangentPoint& tp = tangent_point(s_begin_ + s);
+    if (tp.kq * cfg_.rmin <= tuning::kHysteresis) continue;
     for (int dir : {1, -1})
-      if (auto c = pass_candidate(s_begin_ + s, dir, kq, along)) {
+      if (auto c = pass_at(tp, s_begin_ + s, dir)) {
         std::vector<size_t> cov = covered_by(path_points(c->legs));
         const double cost = 2.0 * c->length + stop_cost_;
         if (!cov.empty()) pool.push_back({std::move(*c), std::move(cov), cost});
