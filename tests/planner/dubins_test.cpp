@@ -261,6 +261,89 @@ TEST(Dubins, SolutionsAreTheBuiltPathsSortedByLength) {
 }
 
 // visit_samples hands out sample()'s poses in order and stops where the visitor says.
+// Near poses (as the S passes pair them), unwrapped headings, and the poses at the
+// tolerances where words change form or turn exactly pi.
+std::vector<Query> turn_queries() {
+  std::vector<Query> out;
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const double rho = 127.0;
+    const double box = (i % 3 == 0 ? 0.5 : (i % 3 == 1 ? 2.5 : 6.0)) * rho;
+    const double wind = i % 5 == 0 ? 40.0 : 1.0;  // unwrapped headings, as curves give them
+    out.push_back({{{box * u(rng), box * u(rng)}, wind * kPi * u(rng)},
+                   {{box * u(rng), box * u(rng)}, wind * kPi * u(rng)},
+                   rho});
+  }
+  const double rho = 127.0;
+  for (const double eps : {0.0, 1e-11, -1e-11, 1e-9, -1e-9, 1e-7, -1e-7, 1e-5, -1e-5})
+    for (const double phi : {0.0, 2 * kPi, kPi, -kPi, 0.5 * kPi, 1.5 * kPi, 0.25 * kPi})
+      for (const Point at : {Point{0, 0}, Point{0, 2 * rho}, Point{0, -2 * rho}, Point{0, 4 * rho},
+                             Point{2 * rho, 0}, Point{rho, rho}, Point{rho, -rho}, Point{0.5 * rho, 0},
+                             Point{0, 0.001 * rho}, Point{2 * rho, 2 * rho}, Point{-rho, 0}})
+        out.push_back({{{0, 0}, 0}, {{at.x + eps * rho, at.y - eps * rho}, phi + eps}, rho});
+  return out;
+}
+
+double turn_of(const DubinsPath& p) {
+  double turn = 0.0;
+  for (const DubinsSegment& seg : p.segments) turn += std::abs(seg.sweep);
+  return turn;
+}
+
+// A word dubins_turn_beyond_pi excludes either does not connect the poses or turns more than
+// pi; and it excludes most words of near poses, or the S passes would solve them all.
+TEST(Dubins, TurnBeyondPiExcludesOnlyWordsTurningMore) {
+  std::size_t excluded = 0, words = 0;
+  for (const Query& q : turn_queries()) {
+    const unsigned mask = dubins_turn_beyond_pi(TrigPose(q.from), TrigPose(q.to), q.rho);
+    for (std::size_t i = 0; i < kAllDubinsWords.size(); ++i) {
+      ++words;
+      if (!(mask & (1u << i))) continue;
+      ++excluded;
+      const auto p = dubins_path(q.from, q.to, q.rho, kAllDubinsWords[i]);
+      if (!p) continue;
+      ASSERT_GT(turn_of(*p), kPi) << to_string(kAllDubinsWords[i]) << " from " << q.from.p.x << " "
+                                  << q.from.p.y << " " << q.from.theta << " to " << q.to.p.x << " "
+                                  << q.to.p.y << " " << q.to.theta;
+    }
+  }
+  EXPECT_GT(excluded, words / 2);
+}
+
+// Far, huge or invalid inputs are not decided (0), so the solver still judges them.
+TEST(Dubins, TurnBeyondPiLeavesWhatItCannotDecide) {
+  const TrigPose o(Pose{{0, 0}, 0});
+  EXPECT_EQ(dubins_turn_beyond_pi(o, TrigPose(Pose{{1e9, 0}, kPi}), 1.0), 0u);
+  EXPECT_EQ(dubins_turn_beyond_pi(o, TrigPose(Pose{{0.1, 0}, 1e5}), 1.0), 0u);
+  EXPECT_EQ(dubins_turn_beyond_pi(o, TrigPose(Pose{{0.1, 0}, kPi}), 0.0), 0u);
+  EXPECT_EQ(dubins_turn_beyond_pi(o, TrigPose(Pose{{NAN, 0}, kPi}), 1.0), 0u);
+  EXPECT_THROW(dubins_solutions_within_turn(o, TrigPose(Pose{{NAN, 0}, kPi}), 1.0, kPi), std::invalid_argument);
+  // Behind the start, facing back: every word turns more than pi.
+  EXPECT_EQ(dubins_turn_beyond_pi(o, TrigPose(Pose{{-0.1, 0}, kPi}), 1.0), 0x3fu);
+}
+
+// The S passes order and filter candidates by these: the very solutions, in the very order,
+// of dubins_solutions_by_length filtered by turn.
+TEST(Dubins, SolutionsWithinTurnAreTheSolutionsFiltered) {
+  for (const Query& q : turn_queries())
+    for (const double max_turn : {kPi, 2.0, 0.5, 2 * kPi, double{INFINITY}}) {
+      const DubinsSolutions all = dubins_solutions_by_length(q.from, q.to, q.rho);
+      const DubinsSolutions within = dubins_solutions_within_turn(TrigPose(q.from), TrigPose(q.to), q.rho, max_turn);
+      std::size_t k = 0;
+      for (const DubinsSolution& s : all) {
+        if (!(s.turn <= max_turn)) continue;
+        ASSERT_LT(k, within.count);
+        const DubinsSolution& w = within.words[k++];
+        ASSERT_EQ(w.word, s.word);
+        ASSERT_EQ(w.length, s.length);
+        ASSERT_EQ(w.turn, s.turn);
+        for (int i = 0; i < 3; ++i) ASSERT_EQ(w.normalized[i], s.normalized[i]);
+      }
+      ASSERT_EQ(k, within.count);
+    }
+}
+
 TEST(Dubins, VisitSamplesIsSampleOneAtATime) {
   for (const Query& q : random_queries(200, 12)) {
     const DubinsPath p = shortest_dubins(q.from, q.to, q.rho);
