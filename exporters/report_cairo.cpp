@@ -33,6 +33,51 @@ Polyline to_page(const Polyline& pts, const Xform& t, bool closed) {
   return out;
 }
 
+// A sleeve
+// from each kept point: every later candidate narrows the sector of directions in which
+// the line may go on (within kFlatness of it), and a candidate outside the sector, or
+// nearer the kept point than one before it, ends the stretch at the one before.
+Polyline flatten(const Polyline& c) {
+  if (c.size() < 3) return c;
+  Polyline out{c.front()};
+  Point anchor = c.front();
+  Point lo{0, 0}, hi{0, 0}, first{0, 0};  // the sector's edges and the first direction (unit)
+  bool open = true;                       // no bound yet: every direction is allowed
+  double rmax = 0.0;
+  // Narrows the sector by the candidate at unit direction u, distance r (r > kFlatness).
+  auto narrow = [&](Point u, double r) {
+    const double sn = kFlatness / r, cs = std::sqrt(1.0 - sn * sn);
+    const Point a{u.x * cs + u.y * sn, -u.x * sn + u.y * cs};  // turned by -asin(sn)
+    const Point b{u.x * cs - u.y * sn, u.x * sn + u.y * cs};   // and by +asin(sn)
+    if (open) {
+      lo = a, hi = b, first = u, open = false;
+      return;
+    }
+    if (geometry::cross(lo, a) > 0) lo = a;
+    if (geometry::cross(b, hi) > 0) hi = b;
+  };
+  for (size_t k = 1; k < c.size(); ++k) {
+    const Point d = c[k] - anchor;
+    const double r = geometry::norm(d);
+    bool fits = r >= rmax;
+    if (fits && r > kFlatness && !open)
+      fits = geometry::dot(d, first) > 0 && geometry::cross(lo, d) >= 0 && geometry::cross(d, hi) >= 0;
+    if (!fits) {  // the stretch ends at the candidate before; this one starts the next sleeve
+      anchor = c[k - 1];
+      out.push_back(anchor);
+      open = true;
+      const Point e = c[k] - anchor;
+      rmax = geometry::norm(e);
+      if (rmax > kFlatness) narrow(e * (1.0 / rmax), rmax);
+      continue;
+    }
+    rmax = r;
+    if (r > kFlatness) narrow(d * (1.0 / r), r);
+  }
+  out.push_back(c.back());
+  return out;
+}
+
 void trace(cairo_t* cr, const Polyline& page) {
   if (page.empty()) return;
   cairo_move_to(cr, page[0].x, page[0].y);
@@ -57,7 +102,7 @@ void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring) {
 
 void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
   if (page.size() < 2) return;
-  trace(cr, page);
+  trace(cr, flatten(page));
   colour(cr, c, alpha);
   cairo_set_line_width(cr, width);
   cairo_set_line_cap(cr, cap);

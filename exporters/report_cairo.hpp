@@ -23,9 +23,15 @@ using typeset::text_width;
 // Drawing points to the page, dropping points closer than kMinStep; `closed` ends at the first.
 Polyline to_page(const Polyline& pts, const Xform& t, bool closed);
 void trace(cairo_t* cr, const Polyline& page);  // a path through the points
+// The points of a page polyline that a line needs to pass within kFlatness of all of them,
+// in order, both ends kept: a straight or gently curved stretch sampled at every trajectory
+// row keeps a few, so Cairo writes, compresses and strokes far fewer. stroke_line strokes
+// this; the ink grid and the arrows still follow every point, so nothing moves.
+Polyline flatten(const Polyline& page);
 double page_length(const Polyline& page);
 // A white disc with a coloured ring: the start mark and the order numbers.
 void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring);
+// The line through flatten(page).
 void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha = 1.0,
                  cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
 void dashes(cairo_t* cr, double on, double off);

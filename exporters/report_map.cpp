@@ -19,11 +19,6 @@ bool overlap(const Rect& a, const Rect& b) {
   return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 }
 
-bool segment_near(Point a, Point b, const Rect& r) {
-  return std::max(a.x, b.x) >= r.x && std::min(a.x, b.x) <= r.x + r.w && std::max(a.y, b.y) >= r.y &&
-         std::min(a.y, b.y) <= r.y + r.h;
-}
-
 BBox box_of(const Polyline& pts) {
   BBox b;
   add_points(b, pts);
@@ -84,24 +79,6 @@ bool MapPainter::may_show(std::vector<BBox> MapBounds::*list, size_t i) const {
 void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
   stroke_line(cr_, page, c, width, alpha, cap);
   grid_.mark_line(page, width);
-}
-
-void MapPainter::solid_line(const Polyline& page, Rgb c, double width) {
-  if (page.size() < 2) return line(page, c, width);  // a dot: its mark counts
-  const Rect near = grown(view_, kCullMargin);
-  // Stretches of consecutive segments near the view, [first, last] vertex each.
-  std::vector<std::pair<size_t, size_t>> keep;
-  for (size_t i = 0; i + 1 < page.size(); ++i) {
-    if (!segment_near(page[i], page[i + 1], near)) continue;
-    if (!keep.empty() && keep.back().second == i) keep.back().second = i + 1;
-    else keep.emplace_back(i, i + 1);
-  }
-  if (keep.size() == 1 && keep.front().first == 0 && keep.front().second + 1 == page.size()) {
-    line(page, c, width);
-    return;
-  }
-  for (const auto& [first, last] : keep)
-    line(Polyline(page.begin() + static_cast<long>(first), page.begin() + static_cast<long>(last) + 1), c, width);
 }
 
 void MapPainter::place_label(Point at, const std::string& s, Rgb c, double size) {
@@ -173,7 +150,7 @@ void MapPainter::closure() {
 
 void MapPainter::target() {
   for (size_t i = 0; i < in_.loops.size(); ++i)
-    if (may_show(&MapBounds::loops, i)) solid_line(to_page(in_.loops[i].points, t_, true), kTarget, 0.7);
+    if (may_show(&MapBounds::loops, i)) line(to_page(in_.loops[i].points, t_, true), kTarget, 0.7);
 }
 
 void MapPainter::section_bands() {
@@ -184,7 +161,7 @@ void MapPainter::section_bands() {
       if (!loop_points(s.loop) || !may_show(&MapBounds::loops, static_cast<size_t>(s.loop))) continue;
       Polyline page = to_page(arc(s.loop).stretch(s.s0, s.s1, s.length), t_, false);
       if (page.size() == 1) page.push_back(page.front());
-      solid_line(page, type_colour(s.type), kBandWidth);
+      line(page, type_colour(s.type), kBandWidth);
     }
 }
 
@@ -193,12 +170,12 @@ void MapPainter::path_lines() {
   const auto& runs = in_.runs;
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].direction > 0 && runs[i].kind != 'L' && may_show(&MapBounds::runs, i))
-      solid_line(to_page(runs[i].points, t_, false), type_colour(runs[i].kind), kRunWidth);
+      line(to_page(runs[i].points, t_, false), type_colour(runs[i].kind), kRunWidth);
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].direction > 0 && runs[i].kind == 'L' && may_show(&MapBounds::runs, i)) {
       const Polyline page = to_page(runs[i].points, t_, false);
-      solid_line(page, kLinkEdge, kLinkWidth + 1.0);
-      solid_line(page, kLink, kLinkWidth);
+      line(page, kLinkEdge, kLinkWidth + 1.0);
+      line(page, kLink, kLinkWidth);
     }
   dashes(cr_, 3.0, 1.8);
   for (size_t i = 0; i < runs.size(); ++i)

@@ -78,11 +78,6 @@ class MapPainter {
   bool may_show(std::vector<BBox> MapBounds::*list, size_t i) const;
 
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
-  // line() for a solid line with round caps: only its stretches near the view are stroked
-  // (and marked); the rest is far enough off the view that neither its ink nor its marks
-  // could show. Dashed lines and lines with arrows along them keep line(): their pattern
-  // runs from the line's start.
-  void solid_line(const Polyline& page, Rgb c, double width);
   // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
   void place_label(Point at, const std::string& s, Rgb c, double size);
   // Of candidate centres, the one hiding least ink whose w x h box lies inside the view and

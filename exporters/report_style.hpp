@@ -51,6 +51,9 @@ constexpr double kUnreachableWidth = 10.0;
 constexpr double kArrowSpacing = 95.0;
 constexpr double kArrowSize = 5.5;
 constexpr double kMinStep = 0.3;  // drop page points closer than this: size follows the page
+// ... and points that a line through their neighbours passes within this of (pt: 3.5 µm on
+// paper, far below a hairline); ReportPage.FlatteningKeepsTheLineWithinItsTolerance.
+constexpr double kFlatness = 0.01;
 
 using palette::type_colour;
 

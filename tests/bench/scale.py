@@ -207,8 +207,13 @@ def end_to_end(scale_exe, kerf_exe, samples, tmp):
                      "cpu_seconds": cpu, "peak_mb": peak, "exit": code})
         text = f"{wall:.2f} s (CPU {cpu:.2f} s), peak {peak:.0f} MB" if wall else "timed out"
         print(f"  kerf plan -j {jobs} on {len(inputs)} samples: {text}, exit {code}", flush=True)
-    for kind, n, formats in [("smooth", 1000000, "traj,json"), ("smooth", 1000000, None),
-                             ("gear", 100000, "traj,json"), ("noisy", 100000, "traj,json")]:
+    # The feature-rich kinds at 10^5 with the default outputs are what the end-to-end target
+    # names (docs/performance.md, End to end); traj,json beside them shows what the report,
+    # the G-code and the rest cost.
+    runs = [("smooth", 1000000, "traj,json"), ("smooth", 1000000, None)]
+    for kind in ("noisy", "gear", "text", "sheet"):
+        runs += [(kind, 100000, "traj,json"), (kind, 100000, None)]
+    for kind, n, formats in runs:
         path = os.path.join(tmp, f"{kind}_{n}.svg")
         run([scale_exe, "write", "svg", kind, str(n), path])
         out = os.path.join(tmp, f"out_{kind}_{n}")

@@ -1,7 +1,8 @@
 // A map view that shows only a part of the drawing (a part's page, a detail, an inset) skips
 // what lies off it (exporters/report_map.hpp, MapBounds): the view must look the same, pixel
 // for pixel, as when everything is drawn and clipped, and its labels must go to the same
-// places (the ink grid they avoid is the same).
+// places (the ink grid they avoid is the same). And strokes keep only the points the line
+// needs (exporters/report_cairo.hpp, flatten): within kFlatness of every point.
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "exporters/report_cairo.hpp"
 #include "exporters/report_map.hpp"
 #include "report_support.hpp"
 
@@ -79,8 +81,8 @@ geometry::BBox box(double x0, double y0, double x1, double y1) {
   return b;
 }
 
-// Frames that cut through the square's sides, the link and the reverse run, so lines are
-// stroked in pieces, and one off the drawing altogether.
+// Frames that cut through the square's sides, the link and the reverse run, and one off the
+// drawing altogether.
 TEST(ReportCull, ZoomedFramesDrawTheSameAsDrawingEverything) {
   const ReportInput in = synthetic_input();
   expect_same_view(in, box(70, 70, 130, 130), "top right corner");
@@ -105,6 +107,52 @@ TEST(ReportCull, PartPageDrawsTheSameAsDrawingEverything) {
   const double mx = 0.5 * (all.xmin + all.xmax), my = 0.5 * (all.ymin + all.ymax);
   expect_same_view(in, box(all.xmin, all.ymin, mx, my), "lower left quarter");
   expect_same_view(in, box(mx, my, all.xmax, all.ymax), "upper right quarter");
+}
+
+double distance_to_segment(Point p, Point a, Point b) {
+  const Point d = b - a;
+  const double len2 = geometry::dot(d, d);
+  const double u = len2 > 0 ? std::clamp(geometry::dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+  return geometry::distance(p, a + d * u);
+}
+
+// Every point of `pts` within kFlatness of the flattened line, where its order puts it; the
+// flattened points a subsequence of pts with both ends, and `most` points at most.
+void expect_flat(const Polyline& pts, size_t most, const std::string& what) {
+  const Polyline page = d::flatten(pts);
+  ASSERT_GE(page.size(), 2u) << what;
+  EXPECT_EQ(page.front(), pts.front()) << what;
+  EXPECT_EQ(page.back(), pts.back()) << what;
+  EXPECT_LE(page.size(), most) << what;
+  size_t j = 0;
+  for (const Point& q : page) {
+    while (j < pts.size() && pts[j] != q) ++j;
+    ASSERT_LT(j, pts.size()) << what << ": a point that is not an input point, or out of order";
+  }
+  size_t seg = 0;
+  for (const Point& p : pts) {
+    while (seg + 2 < page.size() && p == page[seg + 1]) ++seg;
+    EXPECT_LE(distance_to_segment(p, page[seg], page[seg + 1]), d::kFlatness + 1e-12) << what;
+  }
+}
+
+TEST(ReportPage, FlatteningKeepsTheLineWithinItsTolerance) {
+  Polyline line, arc, corner, fold, teeth;
+  for (int i = 0; i <= 400; ++i) line.push_back({0.5 * i, 0.25 * i});
+  expect_flat(line, 2, "a straight line");
+  for (int i = 0; i <= 300; ++i) {  // radius 100 pt, 0.5 pt steps: a sagitta of 0.01 pt spans 2.8 pt
+    const double a = 0.005 * i;
+    arc.push_back({100.0 * std::cos(a), 100.0 * std::sin(a)});
+  }
+  expect_flat(arc, 120, "an arc");
+  for (int i = 0; i <= 100; ++i) corner.push_back({0.5 * i, 0.0});
+  for (int i = 1; i <= 100; ++i) corner.push_back({50.0, 0.5 * i});
+  expect_flat(corner, 3, "a corner");
+  for (int i = 0; i <= 100; ++i) fold.push_back({0.5 * i, 0.0});
+  for (int i = 1; i <= 60; ++i) fold.push_back({50.0 - 0.5 * i, 0.0});  // back along itself
+  expect_flat(fold, 3, "a line that folds back");
+  for (int i = 0; i <= 400; ++i) teeth.push_back({0.5 * i, i % 2 == 0 ? 0.0 : 0.02});  // twice the tolerance
+  expect_flat(teeth, 401, "teeth");
 }
 
 }  // namespace
