@@ -127,7 +127,12 @@ std::vector<size_t> near_polyline(const std::vector<geometry::Point>& targets,
       const geometry::Point a = pts[j], d = (j + 1 < pts.size() ? pts[j + 1] : a) - a;
       const double len2 = geometry::dot(d, d);
       const double u = len2 > 0 ? std::clamp(geometry::dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-      if (geometry::distance(q, a + u * d) <= tol) {
+      // The squared distance decides away from tol (its rounding is far below the margin),
+      // the hypot near it: the same answer as the hypot alone, without most of them.
+      const geometry::Point e = q - (a + u * d);
+      const double e2 = geometry::dot(e, e), tol2 = tol * tol;
+      if (e2 > tol2 * (1.0 + 1e-9)) continue;
+      if (e2 < tol2 * (1.0 - 1e-9) || geometry::distance(q, a + u * d) <= tol) {
         out.push_back(k);
         break;
       }
