@@ -59,8 +59,14 @@ void MapPainter::pilot_mark(Point p, bool filled, size_t count) {
 }
 
 void MapPainter::pilot_leads() {
-  for (const auto& u : in_.unreachable) {
+  for (size_t i = 0; i < in_.unreachable.size(); ++i) {
+    const ReportUnreachable& u = in_.unreachable[i];
     if (!u.pilot_hole || u.points.empty()) continue;
+    if (bounds_) {  // the lead runs from the hole to a point of the stretch: within both's box
+      BBox b = bounds_->unreachable[i];
+      b.add(*u.pilot_hole);
+      if (!near_view(b)) continue;
+    }
     const Point hole = t_(*u.pilot_hole);
     Point nearest = t_(u.points.front());
     for (const Point& q : u.points)

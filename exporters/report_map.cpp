@@ -71,8 +71,10 @@ void MapPainter::draw() {
 }
 
 bool MapPainter::may_show(std::vector<BBox> MapBounds::*list, size_t i) const {
-  if (!bounds_) return true;
-  const BBox& b = (bounds_->*list)[i];
+  return !bounds_ || near_view((bounds_->*list)[i]);
+}
+
+bool MapPainter::near_view(const BBox& b) const {
   return !b.empty() && overlap(page_rect(b, t_), grown(view_, kCullMargin));
 }
 

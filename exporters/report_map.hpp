@@ -76,6 +76,7 @@ class MapPainter {
 
   // Whether item i of one of MapBounds' lists comes near this view (always without bounds).
   bool may_show(std::vector<BBox> MapBounds::*list, size_t i) const;
+  bool near_view(const BBox& b) const;  // a drawing box within kCullMargin of the view
 
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
   // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
