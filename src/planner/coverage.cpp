@@ -54,6 +54,9 @@ PathCoverage::PathCoverage(const std::vector<PathRun>& path, const PlannerConfig
   const double grow = covered_within(cfg_) + kFiledBeyondMm;
   cell_ = tuning::kCoverageCellsPerTol * covered_within(cfg_);
   gridded_ = cell_ > 0 && segs_.size() < (size_t{1} << 32);
+  double length = 0.0;
+  for (const geometry::cgal::Segment& s : segs_) length += geometry::distance(s.a, s.b);
+  if (gridded_ && length / cell_ < 1e8) buckets_.reserve(4 * (segs_.size() + static_cast<size_t>(length / cell_)));
   // A long segment is filed piece by piece, each piece at most a cell long, so a diagonal
   // link fills the cells along it, not its whole bounding box.
   for (uint32_t i = 0; gridded_ && i < segs_.size(); ++i) {
@@ -65,9 +68,27 @@ PathCoverage::PathCoverage(const std::vector<PathRun>& path, const PlannerConfig
       gridded_ = file(i, a, b, grow);
     }
   }
-  if (!gridded_) buckets_ = {};
-  std::sort(buckets_.begin(), buckets_.end(),
-            [](const Bucket& a, const Bucket& b) { return a.cell < b.cell || (a.cell == b.cell && a.segment < b.segment); });
+  if (!gridded_ || buckets_.size() >= (size_t{1} << 31)) {
+    gridded_ = false;
+    buckets_ = {};
+    return;
+  }
+  // A hash table laid out flat: the buckets counted into slots, then placed slot by slot
+  // (linear time, where sorting them was a tenth of the gear's planning).
+  size_t slots = 1;
+  while (slots < buckets_.size()) slots *= 2;
+  slot_mask_ = slots - 1;
+  slot_start_.assign(slots + 1, 0);
+  for (const Bucket& b : buckets_) ++slot_start_[slot_of(b.cell) + 1];
+  for (size_t h = 0; h < slots; ++h) slot_start_[h + 1] += slot_start_[h];
+  std::vector<Bucket> placed(buckets_.size());
+  std::vector<uint32_t> next(slot_start_.begin(), slot_start_.end() - 1);
+  for (const Bucket& b : buckets_) placed[next[slot_of(b.cell)]++] = b;
+  buckets_ = std::move(placed);
+}
+
+size_t PathCoverage::slot_of(uint64_t cell) const {
+  return static_cast<size_t>((cell * 0x9E3779B97F4A7C15ull) >> 17) & slot_mask_;
 }
 
 PathCoverage::~PathCoverage() = default;
@@ -92,10 +113,11 @@ bool PathCoverage::covered(Point q, double tol) const {
   const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
   if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) return exactly_covered(q, tol);
   const uint64_t key = cell_key(fx, fy);
-  auto it = std::lower_bound(buckets_.begin(), buckets_.end(), key, [](const Bucket& b, uint64_t k) { return b.cell < k; });
+  const size_t h = slot_of(key);
   double nearest = INFINITY;
-  for (; it != buckets_.end() && it->cell == key; ++it) {
-    nearest = std::min(nearest, segment_distance(q, segs_[it->segment]));
+  for (uint32_t i = slot_start_[h]; i < slot_start_[h + 1]; ++i) {
+    if (buckets_[i].cell != key) continue;  // another cell in the same slot
+    nearest = std::min(nearest, segment_distance(q, segs_[buckets_[i].segment]));
     if (nearest <= tol - kDecidedMm) return true;
   }
   if (nearest > tol + kDecidedMm) return false;  // no segment in the cell is within tol

@@ -48,7 +48,10 @@ class PathCoverage {
     uint32_t segment;
   };
   std::vector<geometry::cgal::Segment> segs_;
-  std::vector<Bucket> buckets_;  // sorted by cell: every cell a segment comes within tol of
+  std::vector<Bucket> buckets_;  // every cell a segment comes within tol of, by slot
+  std::vector<uint32_t> slot_start_;  // slot h holds buckets_[slot_start_[h], slot_start_[h + 1])
+  size_t slot_mask_ = 0;
+  size_t slot_of(uint64_t cell) const;
   double cell_ = 0.0;
   bool gridded_ = false;  // false: every sample asks the tree
   mutable std::unique_ptr<geometry::cgal::SegmentTree> tree_;  // built when first needed
