@@ -12,6 +12,8 @@
 #include <cmath>
 #include <random>
 
+#include "tests/geometry/random_star.hpp"
+
 using kerf::geometry::Point;
 using kerf::geometry::Polyline;
 using namespace kerf::geometry::cgal;
@@ -47,21 +49,11 @@ bool brute_force_contact(const std::vector<Polyline>& rings) {
   return false;
 }
 
-// A star-shaped ring of 3 to 40 points round (cx, cy), rounded to the grid; now and then a
-// spike (a point on the way back along the previous edge).
+// A star-shaped ring of 3 to 40 points round (cx, cy); now and then a spike (a point on the
+// way back along the previous edge).
 Polyline ring(std::mt19937& rng, double cx, double cy) {
-  std::uniform_real_distribution<double> radius(2.0, 9.0), angle(0.0, 2.0 * M_PI);
-  std::uniform_int_distribution<int> count(3, 40), coin(0, 9);
-  std::vector<double> angles(static_cast<size_t>(count(rng)));
-  for (double& a : angles) a = angle(rng);
-  std::sort(angles.begin(), angles.end());
-  Polyline r;
-  for (double a : angles) {
-    const double d = radius(rng);
-    const Point p{std::round(2.0 * (cx + d * std::cos(a))) / 2.0, std::round(2.0 * (cy + d * std::sin(a))) / 2.0};
-    if (r.empty() || p != r.back()) r.push_back(p);
-  }
-  while (r.size() > 1 && r.front() == r.back()) r.pop_back();
+  std::uniform_int_distribution<int> coin(0, 9);
+  Polyline r = kerf::test::random_star(rng, cx, cy, 2.0, 9.0, 3, 40);
   if (r.size() >= 3 && coin(rng) == 0) r.insert(r.begin() + 2, 0.5 * (r[0] + r[1]));  // r0 r1 mid: folds back
   return r;
 }

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "geometry/cgal/contacts.hpp"
+#include "tests/geometry/random_star.hpp"
 
 using kerf::geometry::Point;
 using kerf::geometry::Polyline;
@@ -19,21 +20,9 @@ using namespace kerf::geometry::cgal;
 
 namespace {
 
-// A star-shaped ring round (cx, cy) with radii in [r0, r1]: simple, rounded to the grid.
+// A star-shaped ring of 3 to 12 points round (cx, cy) with radii in [r0, r1].
 Polyline star(std::mt19937& rng, double cx, double cy, double r0, double r1) {
-  std::uniform_real_distribution<double> radius(r0, r1), turn(0.0, 2.0 * M_PI);
-  std::uniform_int_distribution<int> count(3, 12);
-  std::vector<double> angles(static_cast<size_t>(count(rng)));
-  for (double& a : angles) a = turn(rng);
-  std::sort(angles.begin(), angles.end());
-  Polyline ring;
-  for (double a : angles) {
-    const double r = radius(rng);
-    const Point p{std::round(2.0 * (cx + r * std::cos(a))) / 2.0, std::round(2.0 * (cy + r * std::sin(a))) / 2.0};
-    if (ring.empty() || p != ring.back()) ring.push_back(p);
-  }
-  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-  return ring;
+  return kerf::test::random_star(rng, cx, cy, r0, r1, 3, 12);
 }
 
 // A rectangle round (cx, cy), 10 by 20, with extra collinear points, from a random corner.
