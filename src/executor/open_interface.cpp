@@ -19,17 +19,17 @@ constexpr size_t kMaxPayload = 64;
 }  // namespace
 
 std::array<uint8_t, 5> drive_direct(int left_mm_s, int right_mm_s) {
-  std::array<uint8_t, 5> b{kDriveDirect, 0, 0, 0, 0};
+  std::array<uint8_t, 5> b{byte(Opcode::DriveDirect), 0, 0, 0, 0};
   put_i16(&b[1], right_mm_s);
   put_i16(&b[3], left_mm_s);
   return b;
 }
 
 std::vector<uint8_t> stream_bumps_and_overcurrents() {
-  return {kStream, 2, kPacketBumpsDrops, kPacketOvercurrents};
+  return {byte(Opcode::Stream), 2, byte(Packet::BumpsDrops), byte(Packet::Overcurrents)};
 }
 
-std::array<uint8_t, 2> pause_stream() { return {kPauseResume, 0}; }
+std::array<uint8_t, 2> pause_stream() { return {byte(Opcode::PauseResume), 0}; }
 
 bool parse_packets(std::span<const uint8_t> payload, SensorState& out) {
   size_t i = 0;
@@ -37,17 +37,19 @@ bool parse_packets(std::span<const uint8_t> payload, SensorState& out) {
     const uint8_t id = payload[i++];
     if (i >= payload.size()) return false;
     const uint8_t b = payload[i++];
-    if (id == kPacketBumpsDrops) {
-      out.bump_right = b & 0x01;
-      out.bump_left = b & 0x02;
-      out.drop_right = b & 0x04;
-      out.drop_left = b & 0x08;
-      out.drop_caster = b & 0x10;
-    } else if (id == kPacketOvercurrents) {
-      out.overcurrent_left = b & 0x10;
-      out.overcurrent_right = b & 0x08;
-    } else {
-      return false;  // a packet we did not ask for: cannot know its size
+    switch (static_cast<Packet>(id)) {
+      case Packet::BumpsDrops:
+        out.bump_right = b & 0x01;
+        out.bump_left = b & 0x02;
+        out.drop_right = b & 0x04;
+        out.drop_left = b & 0x08;
+        out.drop_caster = b & 0x10;
+        break;
+      case Packet::Overcurrents:
+        out.overcurrent_left = b & 0x10;
+        out.overcurrent_right = b & 0x08;
+        break;
+      default: return false;  // a packet we did not ask for: cannot know its size
     }
   }
   return true;

@@ -11,16 +11,15 @@
 
 namespace kerf::executor::oi {
 
-inline constexpr uint8_t kStart = 128;
-inline constexpr uint8_t kSafe = 131;
-inline constexpr uint8_t kFull = 132;
-inline constexpr uint8_t kDriveDirect = 145;
-inline constexpr uint8_t kStream = 148;
-inline constexpr uint8_t kPauseResume = 150;
-inline constexpr uint8_t kFrameHeader = 19;
-inline constexpr uint8_t kPacketBumpsDrops = 7;    // 1 byte
-inline constexpr uint8_t kPacketOvercurrents = 14;  // 1 byte
-inline constexpr int kWheelLimit = 500;             // mm/s, either wheel
+// The commands kerf-run sends, by their opcode byte.
+enum class Opcode : uint8_t { Start = 128, Safe = 131, Full = 132, DriveDirect = 145, Stream = 148, PauseResume = 150 };
+// The sensor packets it streams, by their id (one data byte each).
+enum class Packet : uint8_t { BumpsDrops = 7, Overcurrents = 14 };
+constexpr uint8_t byte(Opcode op) { return static_cast<uint8_t>(op); }
+constexpr uint8_t byte(Packet id) { return static_cast<uint8_t>(id); }
+
+inline constexpr uint8_t kFrameHeader = 19;  // the first byte of every stream frame
+inline constexpr int kWheelLimit = 500;      // mm/s, either wheel
 
 // Drive Direct: 145, right wheel then left, each signed 16-bit big-endian mm/s, clamped to
 // [-500, 500].

@@ -24,7 +24,8 @@ void RobotLink::write_locked(std::span<const uint8_t> bytes) {
 
 void RobotLink::start() {
   std::lock_guard lock(write_mutex_);
-  const std::array<uint8_t, 2> start{oi::kStart, settings_.mode == OiMode::Full ? oi::kFull : oi::kSafe};
+  const oi::Opcode mode = settings_.mode == OiMode::Full ? oi::Opcode::Full : oi::Opcode::Safe;
+  const std::array<uint8_t, 2> start{oi::byte(oi::Opcode::Start), oi::byte(mode)};
   write_locked(std::span(start).first(1));
   write_locked(std::span(start).subspan(1));
   if (settings_.sensors) {

@@ -12,14 +12,14 @@ int int16_big_endian(std::uint8_t high, std::uint8_t low) {
 
 // Data bytes after the opcode, for the fixed-length commands; -1: not fixed-length.
 int data_length(std::uint8_t op) {
-  switch (op) {
-    case opcode::kStart:
-    case opcode::kSafe:
-    case opcode::kFull: return 0;
-    case opcode::kDrive:
-    case opcode::kDriveDirect: return 4;
-    case opcode::kSensors:
-    case opcode::kPauseResume: return 1;
+  switch (static_cast<Opcode>(op)) {
+    case Opcode::Start:
+    case Opcode::Safe:
+    case Opcode::Full: return 0;
+    case Opcode::Drive:
+    case Opcode::DriveDirect: return 4;
+    case Opcode::Sensors:
+    case Opcode::PauseResume: return 1;
     default: return -1;
   }
 }
@@ -31,7 +31,7 @@ std::optional<Command> OiParser::feed(std::uint8_t byte) {
     case State::Opcode: {
       opcode_ = byte;
       data_.clear();
-      if (byte == opcode::kStream) {
+      if (static_cast<Opcode>(byte) == Opcode::Stream) {
         state_ = State::StreamCount;
         return std::nullopt;
       }
@@ -63,27 +63,27 @@ std::optional<Command> OiParser::feed(std::uint8_t byte) {
 std::optional<Command> OiParser::complete() {
   state_ = State::Opcode;
   Command c;
-  switch (opcode_) {
-    case opcode::kStart: c.kind = CommandKind::Start; break;
-    case opcode::kSafe: c.kind = CommandKind::Safe; break;
-    case opcode::kFull: c.kind = CommandKind::Full; break;
-    case opcode::kDrive: c.kind = CommandKind::Drive; break;
-    case opcode::kDriveDirect:
+  switch (static_cast<Opcode>(opcode_)) {
+    case Opcode::Start: c.kind = CommandKind::Start; break;
+    case Opcode::Safe: c.kind = CommandKind::Safe; break;
+    case Opcode::Full: c.kind = CommandKind::Full; break;
+    case Opcode::Drive: c.kind = CommandKind::Drive; break;
+    case Opcode::DriveDirect:
       c.kind = CommandKind::DriveDirect;
       c.raw_right = int16_big_endian(data_[0], data_[1]);
       c.raw_left = int16_big_endian(data_[2], data_[3]);
       c.right = std::clamp(c.raw_right, -kDriveDirectLimit, kDriveDirectLimit);
       c.left = std::clamp(c.raw_left, -kDriveDirectLimit, kDriveDirectLimit);
       break;
-    case opcode::kStream:
+    case Opcode::Stream:
       c.kind = CommandKind::Stream;
       c.ids = data_;
       break;
-    case opcode::kSensors:
+    case Opcode::Sensors:
       c.kind = CommandKind::Sensors;
       c.ids = data_;
       break;
-    case opcode::kPauseResume:
+    case Opcode::PauseResume:
       c.kind = CommandKind::PauseResume;
       c.value = data_[0];
       break;

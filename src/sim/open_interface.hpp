@@ -10,16 +10,17 @@
 
 namespace kerf::sim {
 
-namespace opcode {
-inline constexpr std::uint8_t kStart = 128;
-inline constexpr std::uint8_t kSafe = 131;
-inline constexpr std::uint8_t kFull = 132;
-inline constexpr std::uint8_t kDrive = 137;          // velocity + radius: parsed, unsupported
-inline constexpr std::uint8_t kSensors = 142;        // one packet id, answered once
-inline constexpr std::uint8_t kDriveDirect = 145;    // right then left, int16 big-endian mm/s
-inline constexpr std::uint8_t kStream = 148;         // N, then N packet ids
-inline constexpr std::uint8_t kPauseResume = 150;    // 0 pause, 1 resume
-}  // namespace opcode
+// The opcodes it parses; any other byte is an unknown command.
+enum class Opcode : std::uint8_t {
+  Start = 128,
+  Safe = 131,
+  Full = 132,
+  Drive = 137,        // velocity + radius: parsed, unsupported
+  Sensors = 142,      // one packet id, answered once
+  DriveDirect = 145,  // right then left, int16 big-endian mm/s
+  Stream = 148,       // N, then N packet ids
+  PauseResume = 150,  // 0 pause, 1 resume
+};
 
 // The Open Interface's wheel speed limit (mm/s) for Drive Direct.
 inline constexpr int kDriveDirectLimit = 500;
