@@ -3,6 +3,7 @@
 #include "check/check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -73,15 +74,11 @@ CheckReport parameters(const formats::TrajectoryMeta& m, const CheckOptions& opt
 }  // namespace
 
 const char* name(Check c) {
-  switch (c) {
-    case Check::Motion: return "motion";
-    case Check::Curvature: return "curvature";
-    case Check::Reverse: return "reverse";
-    case Check::Part: return "part";
-    case Check::Coverage: return "coverage";
-    case Check::Limits: return "limits";
-  }
-  return "?";
+  // In the enum's order, which is docs/check.md's (Check already indexes kCheckCount arrays).
+  static constexpr auto kNames = std::to_array({"motion", "curvature", "reverse", "part", "coverage", "limits"});
+  static_assert(kNames.size() == kCheckCount);
+  const auto i = static_cast<size_t>(c);
+  return i < kNames.size() ? kNames[i] : "?";
 }
 
 const char* name(ViolationKind k) {
