@@ -27,14 +27,7 @@ void PathBuilder::begin_cut(const geometry::Pose& pose) {
 
 void PathBuilder::step(const geometry::Pose& pose, double kappa, MoveKind kind, int section, int dir,
                        int exact) {
-  Step s;
-  s.pt = {pose, kappa};
-  s.kind = kind;
-  s.section = section;
-  s.dir = dir;
-  s.cut = cut_;
-  s.exact = exact;
-  steps_.push_back(s);
+  steps_.push_back({.pt = {pose, kappa}, .kind = kind, .section = section, .dir = dir, .cut = cut_, .exact = exact});
   if (dir > 0) stack_.push_back(steps_.size() - 1);
 }
 
