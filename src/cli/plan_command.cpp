@@ -1,5 +1,6 @@
 // `kerf plan INPUT... -o OUTDIR`: the command line of the pipeline (src/pipeline): options to
 // settings, inputs planned in parallel, one summary each (cli/plan_summary.hpp), the exit status.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -40,6 +41,20 @@ struct PlanArgs {
   std::string max_memory;  // "" = default_memory_limit()
   ReaderArgs reader;
 };
+
+// glibc's malloc maps every block over 128 KiB (up to 32 MiB as it adapts) afresh and returns
+// freed heap over 128 KiB to the kernel, so the plan's large vectors (the trajectory's rows,
+// the time law's pieces, the report's page polylines) fault their pages in again and again:
+// gear at 10^5 vertices took 40 k minor faults. Blocks up to 64 MiB come from the heap, and
+// up to 256 MiB of freed heap is kept for reuse: 24 k faults, 0.1 to 0.15 s less CPU on the
+// feature-rich 10^5 kinds, at ~7 MB more peak (docs/performance.md, End to end).
+constexpr int kMmapThresholdBytes = 64 << 20;
+constexpr int kTrimThresholdBytes = 256 << 20;
+
+void keep_freed_memory() {
+  if (mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes) == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's cap
+  mallopt(M_TRIM_THRESHOLD, kTrimThresholdBytes);
+}
 
 struct Outcome {
   ExitStatus status = ExitStatus::Ok;  // Ok, Incomplete or Failed
@@ -178,6 +193,7 @@ ExitStatus run_plan(const PlanArgs& args) {
     return ExitStatus::Usage;
   }
   if (!apply_memory_option(args.max_memory, "plan")) return ExitStatus::Failed;
+  keep_freed_memory();
   std::error_code ec;
   std::filesystem::create_directories(args.outdir, ec);
   if (ec) {
