@@ -28,3 +28,7 @@ kerf_test(kerf_report_crowding_test SOURCES report_crowding_test.cpp
 kerf_test(kerf_report_cull_test SOURCES report_cull_test.cpp
   DEPS kerf_pipeline kerf_exporter_report kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_atomic
        PkgConfig::CAIRO)
+
+# S.plan.json, streamed, against the one nlohmann tree it used to be built as.
+kerf_test(kerf_plan_json_test SOURCES plan_json_test.cpp
+  DEPS kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_profile nlohmann_json::nlohmann_json)
