@@ -209,18 +209,20 @@ def end_to_end(scale_exe, kerf_exe, samples, tmp):
         print(f"  kerf plan -j {jobs} on {len(inputs)} samples: {text}, exit {code}", flush=True)
     # The feature-rich kinds at 10^5 with the default outputs are what the end-to-end target
     # names (docs/performance.md, End to end); traj,json beside them shows what the report,
-    # the G-code and the rest cost.
-    runs = [("smooth", 1000000, "traj,json"), ("smooth", 1000000, None)]
+    # the G-code and the rest cost. The wavy outline is the Performance issue's own example
+    # (181 dips 2 to 12 mm deep round a 1.8 m circle), planned at Rmin 20 as there.
+    runs = [("smooth", 1000000, "traj,json", []), ("smooth", 1000000, None, [])]
     for kind in ("noisy", "gear", "text", "sheet"):
-        runs += [(kind, 100000, "traj,json"), (kind, 100000, None)]
-    for kind, n, formats in runs:
+        runs += [(kind, 100000, "traj,json", []), (kind, 100000, None, [])]
+    runs += [("wavy", 100000, "traj,json", ["--rmin", "20"]), ("wavy", 100000, None, ["--rmin", "20"])]
+    for kind, n, formats, extra in runs:
         path = os.path.join(tmp, f"{kind}_{n}.svg")
         run([scale_exe, "write", "svg", kind, str(n), path])
         out = os.path.join(tmp, f"out_{kind}_{n}")
-        cmd = [kerf_exe, "plan", "-q", "-o", out] + (["--formats", formats] if formats else []) + [path]
+        cmd = [kerf_exe, "plan", "-q", "-o", out] + extra + (["--formats", formats] if formats else []) + [path]
         wall, peak, code = run_rusage(cmd)
         what = f"{kind} {n} vertices ({os.path.getsize(path) / 1e6:.0f} MB SVG), formats " + (
-            formats or "default")
+            formats or "default") + ("".join(" " + a for a in extra))
         cpu = run_rusage.cpu if wall else None
         rows.append({"what": what, "jobs": 1, "seconds": wall, "cpu_seconds": cpu, "peak_mb": peak,
                      "exit": code})

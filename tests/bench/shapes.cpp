@@ -42,6 +42,22 @@ constexpr double kNoiseMm = 0.5;
 constexpr std::size_t kNoiseKnots = 1000;
 constexpr unsigned kNoiseSeed = 7;
 
+// The issue's wavy outline: a circle 1.8 m round with kWavyWaves waves, each a smooth dip
+// (one cosine period) over half of its ~10 mm, the circle between; the dips' depth goes
+// smoothly from 2 mm to 12 mm and back once round the loop. At Rmin 20 the circle between
+// dips is on the closure (O) and every dip is cut from inside it (I, S).
+constexpr double kWavyCircleMm = 1800.0;
+constexpr double kWavyWaves = 181.0;
+constexpr double kWavyLowMm = 2.0, kWavyHighMm = 12.0;
+
+double wavy_radius(double t) {
+  const double depth = 0.5 * (kWavyLowMm + kWavyHighMm) - 0.5 * (kWavyHighMm - kWavyLowMm) * std::cos(t);
+  const double u = kWavyWaves * t / kTwoPi;
+  const double w = 2.0 * (u - std::floor(u));  // 0..1 across the dip, 1..2 on the circle
+  const double dip = w < 1.0 ? 0.5 * depth * (1.0 - std::cos(kTwoPi * w)) : 0.0;
+  return kWavyCircleMm / kTwoPi - dip;
+}
+
 Polyline noisy_blob(std::size_t n) {
   std::mt19937_64 rng(kNoiseSeed);
   std::uniform_real_distribution<double> u(-kNoiseMm, kNoiseMm);
@@ -185,6 +201,7 @@ std::string_view to_string(ShapeKind kind) {
     case ShapeKind::Gear: return "gear";
     case ShapeKind::Text: return "text";
     case ShapeKind::Sheet: return "sheet";
+    case ShapeKind::Wavy: return "wavy";
   }
   return "?";
 }
@@ -192,8 +209,9 @@ std::string_view to_string(ShapeKind kind) {
 ShapeKind shape_kind(std::string_view name) {
   for (const ShapeKind k : kAllShapeKinds)
     if (to_string(k) == name) return k;
+  if (name == to_string(ShapeKind::Wavy)) return ShapeKind::Wavy;
   throw std::invalid_argument("unknown shape kind \"" + std::string(name) +
-                              "\" (smooth, noisy, gear, text, sheet)");
+                              "\" (smooth, noisy, gear, text, sheet, wavy)");
 }
 
 std::vector<SourceLoop> make_loops(ShapeKind kind, std::size_t vertices) {
@@ -203,6 +221,7 @@ std::vector<SourceLoop> make_loops(ShapeKind kind, std::size_t vertices) {
     case ShapeKind::Gear: return named({polar(vertices, gear_radius)}, to_string(kind));
     case ShapeKind::Text: return named(text(vertices), to_string(kind));
     case ShapeKind::Sheet: return named(sheet(vertices), to_string(kind));
+    case ShapeKind::Wavy: return named({polar(vertices, wavy_radius)}, to_string(kind));
   }
   return {};
 }

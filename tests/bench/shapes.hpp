@@ -22,7 +22,10 @@ enum class ShapeKind {
   Gear,    // a 0.8 m gear with 120 trapezoid teeth (hundreds of sections at Rmin 127)
   Text,    // glyph outlines from Cairo's text path (DejaVu Sans), letters with holes
   Sheet,   // 200 rectangular parts on a 20 x 10 grid, each with two holes
+  Wavy,    // the Performance issue's example: a 1.8 m circle with 181 dips 2 to 12 mm deep,
+           // meant for Rmin 20 (kerf plan --rmin 20); end to end only (tests/bench/scale.py)
 };
+// The kinds the planner and reader series run (wavy is not one: see above).
 inline constexpr ShapeKind kAllShapeKinds[] = {ShapeKind::Smooth, ShapeKind::Noisy, ShapeKind::Gear,
                                                ShapeKind::Text, ShapeKind::Sheet};
 
