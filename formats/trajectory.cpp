@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -177,8 +178,49 @@ std::string read_whole_file(const std::string& path) {
 
 // ---- writing ----
 
+// 10^d for the decimals the columns use, exact as doubles and as integers.
+constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
+constexpr int kMaxFastDecimals = 12;
+// Scaled values below this magnitude have a spacing of at most 2^-12 (ulp of 2^40), so that
+// a rounding of the product v * 10^d (half an ulp) is far below kTieMargin.
+constexpr double kFastLimit = 1099511627776.0;  // 2^40
+// A scaled value whose fraction is nearer a half than this goes the general way: there the
+// product's own rounding might decide which way the exact value rounds.
+constexpr double kTieMargin = 1e-3;
+
+// std::to_chars(fixed, decimals) of v, when that is plain, into buf; returns the end, or
+// nullptr for the general path. to_chars rounds the exact binary value to nearest; the
+// product y = v * 10^d is within half an ulp of the exact scaled value, so whenever y's
+// fraction keeps kTieMargin from one half the nearest integer to y is the nearest integer to
+// the exact value. TrajectoryWriter.FastDecimalsAreToCharsDecimals (tests/timing) pins it.
+char* fixed_fast(char* buf, double v, int decimals) {
+  if (decimals > kMaxFastDecimals) return nullptr;
+  const double y = std::abs(v) * kPow10[decimals];
+  if (!(y < kFastLimit)) return nullptr;  // also NaN
+  const double whole = std::floor(y), frac = y - whole;
+  if (std::abs(frac - 0.5) < kTieMargin) return nullptr;
+  const auto n = static_cast<uint64_t>(whole) + (frac > 0.5 ? 1u : 0u);
+  const auto scale = static_cast<uint64_t>(kPow10[decimals]);
+  char* p = buf;
+  if (v < 0 && n != 0) *p++ = '-';  // a value that rounds to zero is written unsigned
+  const auto [end, ec] = std::to_chars(p, p + 24, n / scale);
+  p = end;
+  if (decimals == 0) return p;
+  *p++ = '.';
+  uint64_t rest = n % scale;
+  for (int i = decimals; i-- > 0;) {
+    p[i] = static_cast<char>('0' + rest % 10);
+    rest /= 10;
+  }
+  return p + decimals;
+}
+
 void append_fixed(std::string& out, double v, int decimals) {
   char buf[64];
+  if (const char* end = fixed_fast(buf, v, decimals)) {
+    out.append(buf, static_cast<size_t>(end - buf));
+    return;
+  }
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
   if (ec != std::errc()) throw std::invalid_argument("value too large to write: " + std::to_string(v));
   std::string_view s(buf, static_cast<size_t>(end - buf));
