@@ -5,6 +5,7 @@ kerf_library(kerf_planner
     dubins_turn.cpp
     plan.cpp
     curve.cpp
+    edge_index.cpp
     waste_map.cpp
     closure.cpp
     sections.cpp
@@ -25,4 +26,4 @@ kerf_library(kerf_planner
     validate.cpp
     section_planner.cpp
   PUBLIC_DEPS kerf_geometry
-  PRIVATE_DEPS kerf_geometry_cgal)
+  PRIVATE_DEPS kerf_geometry_cgal CGAL::CGAL)

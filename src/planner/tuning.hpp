@@ -161,4 +161,11 @@ inline constexpr int kDepthMemoBits = 12;
 // Pinned by: Coverage.GridAnswersAsThePointSegmentDistances, the byte-identical plans as above.
 inline constexpr double kCoverageCellsPerTol = 16.0;
 
+// Edge index (edge_index.hpp): the WasteMap's hierarchy of edge boxes ends in leaves of at
+// most this many edges. Bigger leaves test more edges per query, smaller ones add levels;
+// speed only, every query answers as the full search (the same projection and predicate).
+// Pinned by: EdgeIndex.AnswersAsTheSegmentTree, the byte-identical plans of
+// docs/performance.md (bench drawings, samples).
+inline constexpr unsigned kEdgeIndexLeafSize = 4;
+
 }  // namespace kerf::planner::tuning

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/cgal/segment_tree.hpp"
 #include "planner/depth_grid.hpp"
+#include "planner/edge_index.hpp"
 
 namespace kerf::planner {
 
@@ -20,7 +20,7 @@ WasteMap::WasteMap(const geometry::Outline& target, double tol) : tol_(tol) {
       edges_.push_back({first + (i + n - 1) % n, first + (i + 1) % n});
     }
   }
-  tree_ = std::make_unique<geometry::cgal::SegmentTree>(std::move(segs));
+  tree_ = std::make_unique<EdgeIndex>(std::move(segs));
   grid_ = std::make_unique<DepthGrid>();
   memo_ = std::make_unique<DepthMemo>();
 }

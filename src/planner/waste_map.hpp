@@ -9,12 +9,9 @@
 #include "geometry/outline.hpp"
 #include "planner/dubins.hpp"
 
-namespace kerf::geometry::cgal {
-class SegmentTree;
-}
-
 namespace kerf::planner {
 
+class EdgeIndex;
 class DepthGrid;
 class DepthMemo;
 
@@ -52,7 +49,7 @@ class WasteMap {
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop
   };
-  std::unique_ptr<geometry::cgal::SegmentTree> tree_;
+  std::unique_ptr<EdgeIndex> tree_;  // the target's edges
   std::unique_ptr<DepthGrid> grid_;  // caches of exact depths: filled by const probes
   std::unique_ptr<DepthMemo> memo_;
   std::vector<Edge> edges_;
