@@ -17,6 +17,21 @@ bool step_apart(Point a, Point b) {
   return geometry::distance(a, b) >= kMinStep;
 }
 
+// Whether the segment's box meets r.
+bool segment_near(Point a, Point b, const Rect& r) {
+  return std::max(a.x, b.x) >= r.x && std::min(a.x, b.x) <= r.x + r.w && std::max(a.y, b.y) >= r.y &&
+         std::min(a.y, b.y) <= r.y + r.h;
+}
+
+bool inside(Point p, const Rect& r) { return p.x >= r.x && p.x <= r.x + r.w && p.y >= r.y && p.y <= r.y + r.h; }
+
+void line_style(cairo_t* cr, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
+  colour(cr, c, alpha);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_cap(cr, cap);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+}
+
 }  // namespace
 
 Polyline to_page(const Polyline& pts, const Xform& t, bool closed) {
@@ -103,11 +118,30 @@ void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring) {
 void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
   if (page.size() < 2) return;
   trace(cr, flatten(page));
-  colour(cr, c, alpha);
-  cairo_set_line_width(cr, width);
-  cairo_set_line_cap(cr, cap);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  line_style(cr, c, width, alpha, cap);
   cairo_stroke(cr);
+}
+
+void stroke_line_within(cairo_t* cr, const Polyline& page, const Rect& keep, Rgb c, double width, double alpha,
+                        cairo_line_cap_t cap) {
+  // A dash pattern starts afresh on every sub-path, and where Cairo has the line's dashes
+  // depends on its own fixed-point lengths: dashed lines are stroked whole.
+  if (page.size() < 2 || cairo_get_dash_count(cr) > 0) return stroke_line(cr, page, c, width, alpha, cap);
+  const Polyline line = flatten(page);
+  bool traced = false;
+  for (size_t i = 0; i + 1 < line.size();) {
+    if (!segment_near(line[i], line[i + 1], keep)) {
+      ++i;
+      continue;
+    }
+    cairo_move_to(cr, line[i].x, line[i].y);
+    for (; i + 1 < line.size() && segment_near(line[i], line[i + 1], keep); ++i)
+      cairo_line_to(cr, line[i + 1].x, line[i + 1].y);
+    traced = true;
+  }
+  if (!traced) return;
+  line_style(cr, c, width, alpha, cap);
+  cairo_stroke(cr);  // the stretches in one stroke: where they overlap, the alpha is laid once
 }
 
 void dashes(cairo_t* cr, double on, double off) {
@@ -146,7 +180,8 @@ void arrowhead(cairo_t* cr, Point tip_at, Point u, double size, Rgb c) {
   cairo_fill(cr);
 }
 
-void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len) {
+void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len,
+                  const Rect* keep) {
   const double len = page_length(page);
   if (len < min_len) return;
   const int count = std::max(1, static_cast<int>(std::floor(len / spacing)));
@@ -156,7 +191,8 @@ void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double 
     const double d = geometry::distance(page[i - 1], page[i]);
     while (d > 0.0 && acc + d >= target && target < len) {
       const Point u = (page[i] - page[i - 1]) * (1.0 / d);
-      arrowhead(cr, page[i - 1] + u * (target - acc), u, size, c);
+      const Point at = page[i - 1] + u * (target - acc);
+      if (!keep || inside(at, *keep)) arrowhead(cr, at, u, size, c);
       target += step;
     }
     acc += d;

@@ -34,13 +34,22 @@ void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring);
 // The line through flatten(page).
 void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha = 1.0,
                  cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
+// stroke_line of only the stretches of flatten(page) that come near `keep`: a segment wholly
+// outside it is left out and the line broken there (a dashed line is stroked whole). A view
+// clipped to a rect that lies inside `keep` by more than the line's half width looks the
+// same, and Cairo writes only what shows (the sheet's part pages had 60 % of their points,
+// the text's 78 %, off the view).
+void stroke_line_within(cairo_t* cr, const Polyline& page, const Rect& keep, Rgb c, double width, double alpha = 1.0,
+                        cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
 void dashes(cairo_t* cr, double on, double off);
 void no_dashes(cairo_t* cr);
 // A copy of a page polyline moved sideways by d (left of travel, y down).
 Polyline offset(const Polyline& page, double d);
 void arrowhead(cairo_t* cr, Point tip_at, Point u, double size, Rgb c);
 // Arrowheads along a page polyline: every `spacing` pt, and one in the middle of a short run.
-void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len);
+// With `keep`, arrowheads whose point lies outside it are not drawn (the others stay put).
+void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len,
+                  const Rect* keep = nullptr);
 void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width);
 // Splits s into lines no wider than `width` at the current font.
 std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width);

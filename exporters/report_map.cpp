@@ -7,10 +7,10 @@
 namespace kerf::exporters::detail {
 namespace {
 
-// How far off the view (pt) a line may lie and still be drawn: more than any line's half
-// width, an arrowhead or the reverse moves' offset, and more than the ink grid's reach (a
-// mark_line disc of 2 cells of 3 pt round a point one cell off the grid). Pinned by
-// ReportCull.PartPageDrawsTheSameAsDrawingEverything (tests/report).
+// How far off the view (pt) a line, a segment of a line or an arrowhead may lie and still
+// be drawn: more than any line's half width, an arrowhead or the reverse moves' offset, and
+// more than the ink grid's reach (a mark_line disc of 2 cells of 3 pt round a point one cell
+// off the grid). Pinned by ReportCull.PartPageDrawsTheSameAsDrawingEverything (tests/report).
 constexpr double kCullMargin = 24.0;
 
 Rect grown(const Rect& r, double d) { return {r.x - d, r.y - d, r.w + 2 * d, r.h + 2 * d}; }
@@ -79,7 +79,8 @@ bool MapPainter::near_view(const BBox& b) const {
 }
 
 void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {
-  stroke_line(cr_, page, c, width, alpha, cap);
+  if (bounds_) stroke_line_within(cr_, page, grown(view_, kCullMargin), c, width, alpha, cap);
+  else stroke_line(cr_, page, c, width, alpha, cap);
   grid_.mark_line(page, width);
 }
 
@@ -139,7 +140,8 @@ void MapPainter::unreachable_bands() {
     Polyline page = to_page(in_.unreachable[i].points, t_, false);
     if (page.size() == 1) page.push_back(page.front());
     // The band is under everything: it takes no room from labels.
-    stroke_line(cr_, page, kUnreachable, kUnreachableWidth, 0.55);
+    if (bounds_) stroke_line_within(cr_, page, grown(view_, kCullMargin), kUnreachable, kUnreachableWidth, 0.55);
+    else stroke_line(cr_, page, kUnreachable, kUnreachableWidth, 0.55);
   }
 }
 
@@ -189,13 +191,16 @@ void MapPainter::path_lines() {
 
 void MapPainter::direction_arrows() {
   const auto& runs = in_.runs;
+  const Rect keep = grown(view_, kCullMargin);
+  const Rect* off_view = bounds_ ? &keep : nullptr;  // arrowheads off the view are left out
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].direction > 0 && may_show(&MapBounds::runs, i))
       arrows_along(cr_, to_page(runs[i].points, t_, false), runs[i].kind == 'L' ? kLinkEdge : type_colour(runs[i].kind),
-                   kArrowSize, kArrowSpacing, 24.0);
+                   kArrowSize, kArrowSpacing, 24.0, off_view);
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].direction < 0 && may_show(&MapBounds::runs, i))
-      arrows_along(cr_, offset(to_page(runs[i].points, t_, false), kReverseOffset), kReverse, 4.5, kArrowSpacing, 24.0);
+      arrows_along(cr_, offset(to_page(runs[i].points, t_, false), kReverseOffset), kReverse, 4.5, kArrowSpacing, 24.0,
+                   off_view);
 }
 
 void MapPainter::relief_cuts() {

@@ -1,11 +1,13 @@
 // A map view that shows only a part of the drawing (a part's page, a detail, an inset) skips
-// what lies off it (exporters/report_map.hpp, MapBounds): the view must look the same, pixel
-// for pixel, as when everything is drawn and clipped, and its labels must go to the same
+// what lies off it (exporters/report_map.hpp, MapBounds) and the segments of a line that do:
+// the view must look the same, pixel for pixel up to Cairo's row sampling (below), as when
+// everything is drawn and clipped, and its labels must go to the same
 // places (the ink grid they avoid is the same). And strokes keep only the points the line
 // needs (exporters/report_cairo.hpp, flatten): within kFlatness of every point.
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -18,6 +20,9 @@ namespace kerf::test {
 namespace {
 
 namespace d = exporters::detail;
+
+// The most an antialiased pixel's channel changes when Cairo samples its row differently.
+constexpr int kRowSamplingLevels = 24;
 
 struct Drawn {
   std::vector<unsigned char> pixels;  // the map area, at 2 px per pt
@@ -62,9 +67,18 @@ void expect_same_view(const ReportInput& in, const geometry::BBox& frame, const 
   const Drawn all = draw_view(in, frame, false);
   const Drawn culled = draw_view(in, frame, true);
   ASSERT_EQ(all.pixels.size(), culled.pixels.size());
-  size_t differ = 0;
-  for (size_t i = 0; i < all.pixels.size(); ++i) differ += all.pixels[i] != culled.pixels[i];
-  EXPECT_EQ(differ, 0u) << what << ": bytes of the raster differ";
+  // Cairo's rasteriser samples a whole pixel row finer where any edge of the path begins or
+  // ends in it: a line broken off the view (stroke_line_within) moves a few such rows, and
+  // their antialiased pixels change by a few levels (14 of 255 at most here). Anything drawn
+  // or left out differs by far more.
+  size_t differ = 0, much = 0;
+  for (size_t i = 0; i < all.pixels.size(); ++i) {
+    const int d = std::abs(static_cast<int>(all.pixels[i]) - static_cast<int>(culled.pixels[i]));
+    differ += d > 0;
+    much += d > kRowSamplingLevels;
+  }
+  EXPECT_EQ(much, 0u) << what << ": bytes of the raster differ by more than antialiasing";
+  EXPECT_LE(differ, all.pixels.size() / 10000) << what << ": too many bytes of the raster differ";
   EXPECT_EQ(all.ink, culled.ink) << what << ": the ink grid differs";
   EXPECT_EQ(all.dropped, culled.dropped) << what;
   ASSERT_EQ(all.labels.size(), culled.labels.size()) << what;
