@@ -13,7 +13,7 @@ kerf_library(kerf_plan_json_read
 # Cairo pages to SVG, PDF and PNG bytes, and text set in the report's look: shared by the
 # plan report and the kerf diff plot.
 kerf_library(kerf_exporter_cairo
-  SOURCES cairo_canvas.cpp cairo_text.cpp
+  SOURCES cairo_canvas.cpp cairo_text.cpp cairo_halo.cpp
   PUBLIC_DEPS PkgConfig::CAIRO)
 
 # The plan report (docs/report.md): SVG, PDF and PNG drawn once with Cairo.

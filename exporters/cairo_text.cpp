@@ -1,10 +1,10 @@
 // Text on a Cairo page (exporters/cairo_text.hpp).
 #include "exporters/cairo_text.hpp"
 
+#include "exporters/cairo_halo.hpp"
+
 namespace kerf::exporters::typeset {
 namespace {
-
-constexpr double kHaloWidth = 2.4;  // pt: clears a hairline or a cut line beside small type
 
 double aligned_x(cairo_t* cr, double x, const std::string& s, Align a) {
   const double w = text_width(cr, s);
@@ -37,12 +37,7 @@ double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align 
 
 void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a) {
   x = aligned_x(cr, x, s, a);
-  cairo_move_to(cr, x, y);
-  cairo_text_path(cr, s.c_str());
-  colour(cr, palette::kWhite);
-  cairo_set_line_width(cr, kHaloWidth);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_stroke(cr);
+  halo(cr, x, y, s);
   colour(cr, c);
   cairo_move_to(cr, x, y);
   cairo_show_text(cr, s.c_str());
