@@ -182,13 +182,20 @@ void MapPainter::unreachable_labels() {
     BBox box;
     double length = 0.0;
     int count = 0;
-    Polyline points;  // on the page
+    std::vector<size_t> members;  // indices into in_.unreachable
   };
   std::vector<Group> groups;
-  for (const auto& u : in_.unreachable) {
+  for (size_t i = 0; i < in_.unreachable.size(); ++i) {
+    const auto& u = in_.unreachable[i];
+    // The page box of the stretch's points: the map is a scale and a shift (y flipped), so
+    // the box's corners map to the mapped points' box, the same doubles.
+    BBox mm;
+    if (bounds_) mm = bounds_->unreachable[i];
+    else add_points(mm, u.points);
+    if (mm.empty()) continue;
     BBox b;
-    for (const Point& p : u.points) b.add(t_(p));
-    if (b.empty()) continue;
+    b.add(t_(Point{mm.xmin, mm.ymin}));
+    b.add(t_(Point{mm.xmax, mm.ymax}));
     bool merged = false;
     for (auto& g : groups) {
       if (g.loop == u.loop && b.xmin - 30.0 <= g.box.xmax && b.xmax + 30.0 >= g.box.xmin &&
@@ -196,15 +203,12 @@ void MapPainter::unreachable_labels() {
         g.box.add(b);
         g.length += u.length;
         ++g.count;
-        for (const Point& p : u.points) g.points.push_back(t_(p));
+        g.members.push_back(i);
         merged = true;
         break;
       }
     }
-    if (!merged) {
-      groups.push_back({u.loop, b, u.length, 1, {}});
-      for (const Point& p : u.points) groups.back().points.push_back(t_(p));
-    }
+    if (!merged) groups.push_back({u.loop, b, u.length, 1, {i}});
   }
   for (const auto& g : groups) {
     if (!visible({0.5 * (g.box.xmin + g.box.xmax), 0.5 * (g.box.ymin + g.box.ymax)})) continue;
@@ -224,9 +228,13 @@ void MapPainter::unreachable_labels() {
     const Point at = *spot;
     // A label pushed away from its stretch gets a leader, so it is not read as another's.
     const Rect box = around(at, w, 10.0);
-    Point target = g.points.front();
-    for (const Point& p : g.points)
-      if (geometry::distance(p, at) < geometry::distance(target, at)) target = p;
+    // The stretch's point nearest the label (the first of equals), mapped only for a label drawn.
+    Point target = t_(in_.unreachable[g.members.front()].points.front());
+    for (size_t m : g.members)
+      for (const Point& q : in_.unreachable[m].points) {
+        const Point p = t_(q);
+        if (geometry::distance(p, at) < geometry::distance(target, at)) target = p;
+      }
     const Point edge{std::clamp(target.x, box.x, box.x + box.w), std::clamp(target.y, box.y, box.y + box.h)};
     if (geometry::distance(edge, target) > 8.0) stroke_line(cr_, {edge, target}, kUnreachableText, 0.7);
     place_label(at, s, kUnreachableText, 7.5);
