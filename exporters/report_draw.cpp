@@ -69,9 +69,41 @@ void side_panel(cairo_t* cr, const ReportInput& in, bool more_pages, ReportPlace
   }
 }
 
+// The PDF's side panel is the same on every page (the title block says there are more pages
+// on all of them): drawn once into a recording surface that every page paints, which Cairo
+// writes once, as a form (the sheet's 257 pages spent 0.2 s of CPU setting the panel afresh).
+class PanelForm {
+ public:
+  PanelForm(cairo_t* page_cr, const ReportInput& in) {
+    const cairo_rectangle_t page{0.0, 0.0, kPageWidth, kPageHeight};
+    surface_ = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &page);
+    cairo_t* cr = cairo_create(surface_);
+    // Set as on the page itself: a recording surface's own font options hint the metrics,
+    // which would move every glyph.
+    cairo_font_options_t* options = cairo_font_options_create();
+    cairo_surface_get_font_options(cairo_get_target(page_cr), options);
+    cairo_set_font_options(cr, options);
+    cairo_font_options_destroy(options);
+    side_panel(cr, in, true, nullptr);
+    cairo_destroy(cr);
+  }
+  ~PanelForm() { cairo_surface_destroy(surface_); }
+  PanelForm(const PanelForm&) = delete;
+  PanelForm& operator=(const PanelForm&) = delete;
+  void paint(cairo_t* cr) const {
+    cairo_save(cr);
+    cairo_set_source_surface(cr, surface_, 0.0, 0.0);
+    cairo_paint(cr);
+    cairo_restore(cr);
+  }
+
+ private:
+  cairo_surface_t* surface_;
+};
+
 void draw_map_page(cairo_t* cr, const ReportInput& in, const MapBounds& bounds, const BBox& frame,
                    const std::string& what, int page, bool more_pages, const std::vector<Detail>& details, bool inset,
-                   ReportPlacement* placement) {
+                   ReportPlacement* placement, const PanelForm* panel) {
   page_start(cr);
   page_header(cr, in, what, page);
   status_line(cr, in);
@@ -107,7 +139,8 @@ void draw_map_page(cairo_t* cr, const ReportInput& in, const MapBounds& bounds, 
   cairo_restore(cr);
   frame_box(cr, area, kRule, 0.6);
   scale_bar(cr, t, area.x + 4.0, area.y + area.h + 14.0, 150.0, true);
-  side_panel(cr, in, more_pages, placement);
+  if (panel && more_pages && !placement) panel->paint(cr);
+  else side_panel(cr, in, more_pages, placement);
 }
 
 BBox part_frame(const ReportInput& in, const ReportPart& part) {
@@ -157,13 +190,15 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
   // One page shows one detail, in its inset; the PDF gives each its own page as well.
   if (!all_pages && details.size() > 1) details.resize(1);
   if (hooks.bookmark) hooks.bookmark("Overview", page);
-  draw_map_page(cr, in, bounds, all, "overview", page, all_pages, details, true, hooks.placement);
+  const std::optional<PanelForm> panel = all_pages ? std::optional<PanelForm>(std::in_place, cr, in) : std::nullopt;
+  const PanelForm* form = panel ? &*panel : nullptr;
+  draw_map_page(cr, in, bounds, all, "overview", page, all_pages, details, true, hooks.placement, form);
   if (!all_pages) return;
   for (const Detail& d : details) {
     hooks.next_page();
     ++page;
     if (hooks.bookmark) hooks.bookmark("Detail " + d.name, page);
-    draw_map_page(cr, in, bounds, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr);
+    draw_map_page(cr, in, bounds, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr, form);
   }
   if (in.parts.size() > 1)
     for (size_t i = 0; i < in.parts.size(); ++i) {
@@ -171,7 +206,7 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
       ++page;
       const std::string what = "part " + std::to_string(i + 1) + " of " + std::to_string(in.parts.size());
       if (hooks.bookmark) hooks.bookmark("Part " + std::to_string(i + 1), page);
-      draw_map_page(cr, in, bounds, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr);
+      draw_map_page(cr, in, bounds, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr, form);
     }
   hooks.next_page();
   ++page;
