@@ -14,9 +14,11 @@ using geometry::Point;
 Point right_normal(double theta) { return {std::sin(theta), -std::cos(theta)}; }
 
 // A disc of radius r centred at c lies in waste: its centre is in waste and no boundary
-// comes closer than r (less a tolerance for chords lying inside flattened arcs).
+// comes closer than r (less a tolerance for chords lying inside flattened arcs). In waste
+// the clearance is minus the depth, from the same nearest-edge query: one query, not two.
 bool disc_free(const WasteMap& waste, Point c, double r, double eps) {
-  return waste.depth(c) < 0 && waste.clearance(c) >= r - eps;
+  const double d = waste.depth(c);
+  return d < 0 && -d >= r - eps;
 }
 
 // The straight segment between two disc centres keeps a disc of (nearly) radius r in waste,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "planner/tuning.hpp"
 
@@ -53,68 +54,94 @@ bool line_may_meet(Point a, Point d, double x0, double y0, double x1, double y1)
   return lo <= margin && hi >= -margin;
 }
 
+// Float bounds that contain [lo, hi].
+float down(double v) {
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float up(double v) {
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
 }  // namespace
 
 EdgeIndex::EdgeIndex(std::vector<Segment> segments) : segments_(std::move(segments)) {
+  static_assert(tuning::kEdgeIndexLeafSize < (1u << kCountBits));
   if (segments_.empty()) return;
+  if (segments_.size() >= (kLeaf >> kCountBits)) throw std::length_error("EdgeIndex: more than 2^27 edges");
   std::vector<uint32_t> order(segments_.size());
-  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  nodes_.reserve(2 * (segments_.size() / tuning::kEdgeIndexLeafSize + 1));
-  nodes_.push_back({});
-  build(0, 0, static_cast<uint32_t>(order.size()), order);
+  centres_.resize(segments_.size());
+  for (uint32_t i = 0; i < order.size(); ++i) {
+    order[i] = i;
+    centres_[i] = segments_[i].a + segments_[i].b;  // twice the centre: only compared
+  }
+  nodes_.reserve(segments_.size() / tuning::kEdgeIndexLeafSize + 1);
+  root_ = build(0, static_cast<uint32_t>(order.size()), order, root_box_);
+  centres_ = {};
   items_.reserve(order.size());
   for (uint32_t i : order) items_.push_back({segments_[i].a, segments_[i].b, i});
 }
 
 // Splits at the median centre along the longer side of the centres' box, down to leaves of
-// at most kEdgeIndexLeafSize segments.
-void EdgeIndex::build(uint32_t node, uint32_t begin, uint32_t end, std::vector<uint32_t>& order) {
-  geometry::BBox box, centres;
-  for (uint32_t k = begin; k < end; ++k) {
-    const Segment& s = segments_[order[k]];
-    box.add(s.a);
-    box.add(s.b);
-    centres.add(0.5 * (s.a + s.b));
+// at most kEdgeIndexLeafSize segments. Returns the reference to the subtree, and its box.
+uint32_t EdgeIndex::build(uint32_t begin, uint32_t end, std::vector<uint32_t>& order, geometry::BBox& box) {
+  if (end - begin <= tuning::kEdgeIndexLeafSize) {
+    for (uint32_t k = begin; k < end; ++k) {
+      box.add(segments_[order[k]].a);
+      box.add(segments_[order[k]].b);
+    }
+    return kLeaf | begin << kCountBits | (end - begin);
   }
-  nodes_[node] = {box.xmin, box.ymin, box.xmax, box.ymax, begin, end, 0};
-  if (end - begin <= tuning::kEdgeIndexLeafSize) return;
+  geometry::BBox centres;
+  for (uint32_t k = begin; k < end; ++k) centres.add(centres_[order[k]]);
   const bool along_x = centres.xmax - centres.xmin >= centres.ymax - centres.ymin;
   const uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&](uint32_t i, uint32_t j) {
-    const Segment &s = segments_[i], &t = segments_[j];
-    const double ci = along_x ? s.a.x + s.b.x : s.a.y + s.b.y, cj = along_x ? t.a.x + t.b.x : t.a.y + t.b.y;
+  const auto by_centre = [this, along_x](uint32_t i, uint32_t j) {
+    const double ci = along_x ? centres_[i].x : centres_[i].y, cj = along_x ? centres_[j].x : centres_[j].y;
     return ci < cj || (ci == cj && i < j);
-  });
-  const auto child = static_cast<uint32_t>(nodes_.size());
-  nodes_[node].child = child;
+  };
+  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, by_centre);
+  const auto node = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back({});
-  nodes_.push_back({});
-  build(child, begin, mid, order);
-  build(child + 1, mid, end, order);
+  geometry::BBox sub[2];
+  const uint32_t left = build(begin, mid, order, sub[0]), right = build(mid, end, order, sub[1]);
+  Node& n = nodes_[node];
+  n.child[0] = left;
+  n.child[1] = right;
+  for (int c = 0; c < 2; ++c) {
+    n.x0[c] = down(sub[c].xmin);
+    n.y0[c] = down(sub[c].ymin);
+    n.x1[c] = up(sub[c].xmax);
+    n.y1[c] = up(sub[c].ymax);
+    box.add(sub[c]);
+  }
+  return node;
 }
 
 NearestSegment EdgeIndex::nearest(Point q) const {
-  auto box_distance = [&q](const Node& n) {
-    const double dx = q.x < n.x0 ? n.x0 - q.x : (q.x > n.x1 ? q.x - n.x1 : 0.0);
-    const double dy = q.y < n.y0 ? n.y0 - q.y : (q.y > n.y1 ? q.y - n.y1 : 0.0);
+  // Squared distance from q to a box: at most that to anything inside it.
+  auto box_distance = [&q](double x0, double y0, double x1, double y1) {
+    const double dx = q.x < x0 ? x0 - q.x : (q.x > x1 ? q.x - x1 : 0.0);
+    const double dy = q.y < y0 ? y0 - q.y : (q.y > y1 ? q.y - y1 : 0.0);
     return dx * dx + dy * dy;
   };
   double best = std::numeric_limits<double>::infinity();
   Point best_point{};
   uint32_t best_index = 0;
   struct Entry {
-    uint32_t node;
+    uint32_t ref;
     double d;
   };
   Entry stack[128];  // depth is log2(segments / leaf size) + 1: far below this
   int top = 0;
-  stack[top++] = {0, box_distance(nodes_[0])};
+  stack[top++] = {root_, box_distance(root_box_.xmin, root_box_.ymin, root_box_.xmax, root_box_.ymax)};
   while (top > 0) {
     const Entry e = stack[--top];
     if (e.d >= best) continue;
-    const Node& n = nodes_[e.node];
-    if (n.child == 0) {
-      for (uint32_t k = n.begin; k < n.end; ++k) {
+    if (e.ref & kLeaf) {
+      const uint32_t first = (e.ref & ~kLeaf) >> kCountBits, count = e.ref & ((1u << kCountBits) - 1);
+      for (uint32_t k = first; k < first + count; ++k) {
         const Item& it = items_[k];
         const Point p = project(it.a, it.b, q);
         const double d = squared(q, p);
@@ -126,15 +153,14 @@ NearestSegment EdgeIndex::nearest(Point q) const {
       }
       continue;
     }
-    const double dl = box_distance(nodes_[n.child]), dr = box_distance(nodes_[n.child + 1]);
+    const Node& n = nodes_[e.ref];
+    const double dl = box_distance(n.x0[0], n.y0[0], n.x1[0], n.y1[0]);
+    const double dr = box_distance(n.x0[1], n.y0[1], n.x1[1], n.y1[1]);
     // The nearer child goes on top, so it is searched first and shrinks `best` for the other.
-    if (dl <= dr) {
-      if (dr < best) stack[top++] = {n.child + 1, dr};
-      stack[top++] = {n.child, dl};
-    } else {
-      if (dl < best) stack[top++] = {n.child, dl};
-      stack[top++] = {n.child + 1, dr};
-    }
+    const int near = dl <= dr ? 0 : 1;
+    const double dn = near == 0 ? dl : dr, df = near == 0 ? dr : dl;
+    if (df < best) stack[top++] = {n.child[1 - near], df};
+    if (dn < best) stack[top++] = {n.child[near], dn};
   }
   NearestSegment out;
   out.index = best_index;
@@ -152,23 +178,27 @@ std::vector<size_t> EdgeIndex::intersected(Point a, Point b) const {
   const double x0 = std::min(a.x, b2.x), x1 = std::max(a.x, b2.x);
   const double y0 = std::min(a.y, b2.y), y1 = std::max(a.y, b2.y);
   const Point d = b2 - a;
+  auto may_meet = [&](double bx0, double by0, double bx1, double by1) {
+    return !(bx0 > x1 || bx1 < x0 || by0 > y1 || by1 < y0) && line_may_meet(a, d, bx0, by0, bx1, by1);
+  };
   const auto do_intersect = K().do_intersect_3_object();
   uint32_t stack[128];
   int top = 0;
-  stack[top++] = 0;
+  if (may_meet(root_box_.xmin, root_box_.ymin, root_box_.xmax, root_box_.ymax)) stack[top++] = root_;
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (n.x0 > x1 || n.x1 < x0 || n.y0 > y1 || n.y1 < y0 || !line_may_meet(a, d, n.x0, n.y0, n.x1, n.y1)) continue;
-    if (n.child != 0) {
-      stack[top++] = n.child;
-      stack[top++] = n.child + 1;
+    const uint32_t ref = stack[--top];
+    if (!(ref & kLeaf)) {
+      const Node& n = nodes_[ref];
+      for (int c = 0; c < 2; ++c)
+        if (may_meet(n.x0[c], n.y0[c], n.x1[c], n.y1[c])) stack[top++] = n.child[c];
       continue;
     }
-    for (uint32_t k = n.begin; k < n.end; ++k) {
+    const uint32_t first = (ref & ~kLeaf) >> kCountBits, count = ref & ((1u << kCountBits) - 1);
+    for (uint32_t k = first; k < first + count; ++k) {
       const Item& it = items_[k];
-      const double sx0 = std::min(it.a.x, it.b.x), sx1 = std::max(it.a.x, it.b.x);
-      const double sy0 = std::min(it.a.y, it.b.y), sy1 = std::max(it.a.y, it.b.y);
-      if (sx1 < x0 || sx0 > x1 || sy1 < y0 || sy0 > y1 || !line_may_meet(a, d, sx0, sy0, sx1, sy1)) continue;
+      if (!may_meet(std::min(it.a.x, it.b.x), std::min(it.a.y, it.b.y), std::max(it.a.x, it.b.x),
+                    std::max(it.a.y, it.b.y)))
+        continue;
       if (do_intersect(query, K::Segment_3(lift(it.a), lift(it.b)))) out.push_back(it.index);
     }
   }

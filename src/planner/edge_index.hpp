@@ -27,20 +27,25 @@ class EdgeIndex {
   std::vector<size_t> intersected(geometry::Point a, geometry::Point b) const;
 
  private:
+  // An inner node holds both children's boxes, in floats rounded outwards (a box that only
+  // grows keeps every bound a lower bound), so one cache line decides both children.
   struct Node {
-    double x0, y0, x1, y1;  // bounding box
-    uint32_t begin, end;    // leaf: its slice of items_
-    uint32_t child;         // internal: children at child and child + 1; 0 for a leaf
+    float x0[2], y0[2], x1[2], y1[2];
+    uint32_t child[2];  // an inner node's index, or kLeaf | begin << kCountBits | count
   };
+  static constexpr uint32_t kLeaf = 1u << 31, kCountBits = 4;
   struct Item {
     geometry::Point a, b;
     uint32_t index;  // into segments_
   };
-  void build(uint32_t node, uint32_t begin, uint32_t end, std::vector<uint32_t>& order);
+  uint32_t build(uint32_t begin, uint32_t end, std::vector<uint32_t>& order, geometry::BBox& box);
 
   std::vector<geometry::cgal::Segment> segments_;
   std::vector<Node> nodes_;
   std::vector<Item> items_;  // segments in leaf order
+  std::vector<geometry::Point> centres_;  // while building: a + b of each segment
+  uint32_t root_ = 0;
+  geometry::BBox root_box_;
 };
 
 }  // namespace kerf::planner

@@ -167,5 +167,13 @@ inline constexpr double kCoverageCellsPerTol = 16.0;
 // Pinned by: EdgeIndex.AnswersAsTheSegmentTree, the byte-identical plans of
 // docs/performance.md (bench drawings, samples).
 inline constexpr unsigned kEdgeIndexLeafSize = 4;
+// Chord runs (waste_map.cpp, polyline_in_waste and path_in_waste's fine test): near the
+// boundary, where a point's clearance disc holds no chord, at most this many chords are
+// tested one by one from ends known to be in waste before the clearance is asked for again
+// (to catch a path that has moved into open waste). Speed only: every chord passes the same
+// segment test or lies in a clearance disc, whatever the count.
+// Pinned by: WasteMap.PathTestAnswersAsTestingEveryChord,
+// WasteMap.PolylineAlongTheBoundaryAnswersAsTestingEveryChord, the byte-identical plans.
+inline constexpr int kChordsWithoutDisc = 8;
 
 }  // namespace kerf::planner::tuning

@@ -114,7 +114,7 @@ bool way_in_waste(RayWay& way, const Fan& fan, size_t ri, Point q, double d, con
     way.reached(q, -d);
     return true;
   }
-  if (!waste.segment_in_waste(fan.from, q)) {
+  if (!waste.segment_in_waste(fan.from, q, d < 0)) {
     way.closed_from = ri;
     return false;
   }

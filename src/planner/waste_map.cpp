@@ -5,6 +5,7 @@
 
 #include "planner/depth_grid.hpp"
 #include "planner/edge_index.hpp"
+#include "planner/tuning.hpp"
 
 namespace kerf::planner {
 
@@ -13,6 +14,10 @@ using geometry::cgal::Segment;
 
 WasteMap::WasteMap(const geometry::Outline& target, double tol) : tol_(tol) {
   std::vector<Segment> segs;
+  size_t total = 0;
+  for (const geometry::Loop& loop : target.loops) total += loop.points.size();
+  segs.reserve(total);
+  edges_.reserve(total);
   for (const geometry::Loop& loop : target.loops) {
     const size_t n = loop.points.size(), first = segs.size();
     for (size_t i = 0; i < n; ++i) {
@@ -74,15 +79,22 @@ WasteMap::DepthBounds WasteMap::depth_bounds(Point q, double level) const {
   return {d, d};
 }
 
-bool WasteMap::segment_in_waste(Point a, Point b) const {
-  if (tree_->empty()) return true;
+bool WasteMap::segment_in_waste(Point a, Point b, bool an_end_in_waste) const {
+  return test_segment(a, b, an_end_in_waste).in_waste;
+}
+
+WasteMap::SegmentTest WasteMap::test_segment(Point a, Point b, bool an_end_in_waste) const {
+  if (tree_->empty()) return {true, true};
   // Split [a, b] where it meets the boundary; each piece lies on one side, so its midpoint
   // decides. Contacts closer than tol to an end do not split (paths start and end on L).
   const Point d = b - a;
   const double len2 = geometry::dot(d, d);
+  const std::vector<size_t> met = tree_->intersected(a, b);
+  // No edge met (touching counts): one piece, on the side of its ends.
+  if (met.empty() && an_end_in_waste) return {true, true};
   std::vector<double> cuts{0.0, 1.0};
   if (len2 > 0) {
-    for (size_t k : tree_->intersected(a, b)) {
+    for (size_t k : met) {
       const Segment& e = tree_->segments()[k];
       const Point f = e.b - e.a;
       const double den = geometry::cross(d, f);
@@ -100,9 +112,9 @@ bool WasteMap::segment_in_waste(Point a, Point b) const {
   for (size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i + 1] - cuts[i] <= 0) continue;
     const Point m = a + (0.5 * (cuts[i] + cuts[i + 1])) * d;
-    if (beyond_tol(m)) return false;
+    if (beyond_tol(m)) return {false, met.empty()};
   }
-  return !beyond_tol(a) && !beyond_tol(b);
+  return {!beyond_tol(a) && !beyond_tol(b), met.empty()};
 }
 
 // A point in waste at clearance c has no boundary within c: every chord with both ends
@@ -114,8 +126,14 @@ constexpr double kClearanceShrink = 1.0 - 1e-9;
 
 namespace {
 
-// polyline_in_waste fed one point at a time: the same queries in the same order, so a path
-// sampled as it goes is never sampled past the chord that leaves the waste.
+// polyline_in_waste fed one point at a time, so a path sampled as it goes is never sampled
+// past the chord that leaves the waste. The answer is whether every chord passes
+// segment_in_waste: a chord inside the clearance disc of a point in waste passes it without
+// being tested (it meets no edge, and its points are in waste), so which discs are asked for
+// changes the work, not the answer. A disc is asked for at a chord's start when the last
+// one held a chord; near the boundary, where discs hold none, a chord that met no edge from
+// an end in waste ends in waste too, and the next chord is tested from there, with no
+// nearest-edge query, up to kChordsWithoutDisc chords before a disc is asked for again.
 class ChordRun {
  public:
   explicit ChordRun(const WasteMap& waste) : waste_(waste) {}
@@ -123,34 +141,50 @@ class ChordRun {
   bool add(Point p) {
     if (!started_) {
       started_ = true;
-      from_ = p;
+      start_at(p, false);
       return true;
     }
     for (;;) {
-      if (!radius_known_) {
-        radius_ = -waste_.depth(from_) * kClearanceShrink;
+      if (!radius_known_ && want_disc()) {
+        const double d = waste_.depth(from_);
+        radius_ = -d * kClearanceShrink;
+        from_in_waste_ = d < 0;
         radius_known_ = true;
       }
-      if (radius_ > 0 && geometry::distance(from_, p) < radius_) {
+      if (radius_known_ && radius_ > 0 && geometry::distance(from_, p) < radius_) {
         last_ = p;
         absorbed_ = true;
         return true;
       }
       if (!absorbed_) break;
-      start_at(last_);  // the chords up to last_ lie in the disc: go on from there
+      start_at(last_, true);  // the chords up to last_ lie in the disc: go on from there
+      useful_disc_ = true;
     }
-    if (!waste_.segment_in_waste(from_, p)) return false;
-    start_at(p);
+    const WasteMap::SegmentTest t = waste_.test_segment(from_, p, from_in_waste_);
+    if (!t.in_waste) return false;
+    if (radius_known_) useful_disc_ = false;  // it did not hold this chord
+    start_at(p, from_in_waste_ && t.met_no_edge);
     return true;
   }
 
  private:
-  void start_at(Point p) {
+  bool want_disc() {
+    if (useful_disc_ || !from_in_waste_ || ++without_disc_ > tuning::kChordsWithoutDisc) {
+      without_disc_ = 0;
+      return true;
+    }
+    return false;
+  }
+  void start_at(Point p, bool in_waste) {
     from_ = p;
+    from_in_waste_ = in_waste;
     radius_known_ = absorbed_ = false;
   }
   const WasteMap& waste_;
   bool started_ = false, radius_known_ = false, absorbed_ = false;
+  bool from_in_waste_ = false;  // the depth at from_ is known to be below zero
+  bool useful_disc_ = true;     // the last disc asked for held a chord
+  int without_disc_ = 0;        // chords tested since the last disc
   Point from_{}, last_{};
   double radius_ = 0.0;
 };

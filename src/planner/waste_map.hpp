@@ -35,8 +35,15 @@ class WasteMap {
   };
   DepthBounds depth_bounds(geometry::Point q, double level) const;
   bool deeper_than(geometry::Point q, double level) const { return depth_bounds(q, level).lo > level; }
-  // True when the segment never goes deeper than tol into material.
-  bool segment_in_waste(geometry::Point a, geometry::Point b) const;
+  // True when the segment never goes deeper than tol into material. `an_end_in_waste`: the
+  // caller knows the depth at a or at b is below zero, so a segment that meets no edge lies
+  // wholly on the waste side and needs no depth probe.
+  bool segment_in_waste(geometry::Point a, geometry::Point b, bool an_end_in_waste = false) const;
+  struct SegmentTest {
+    bool in_waste;     // segment_in_waste's answer
+    bool met_no_edge;  // the segment meets no edge: all of it lies on one side
+  };
+  SegmentTest test_segment(geometry::Point a, geometry::Point b, bool an_end_in_waste) const;
   bool polyline_in_waste(const std::vector<geometry::Point>& pts) const;
   // True when no pose's point is deeper than tol into material.
   bool points_in_waste(const std::vector<geometry::Pose>& probes) const;

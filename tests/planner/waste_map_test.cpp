@@ -98,3 +98,34 @@ TEST(WasteMap, GridBoundsHoldTheExactDepth) {
   EXPECT_GT(decided, 15000u);
   EXPECT_LT(queries, 10000u);
 }
+
+// Polylines that run along the slot's side a few hundredths of a mm off it, where a point's
+// clearance disc holds no chord and chords are tested from ends known to be in waste: the
+// same answer as testing every chord.
+TEST(WasteMap, PolylineAlongTheBoundaryAnswersAsTestingEveryChord) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> offset(0.0, 0.2), dip(-0.05, 0.0), unit(0.0, 1.0);
+  size_t in = 0, total = 0;
+  for (int run = 0; run < 300; ++run) {
+    // Along x = 270 (material at x < 270), now and then dipping for three points into
+    // material, within tol or past it: a chord from a point within tol to one past it
+    // meets no edge, and only its own test finds it leaving the waste.
+    const double base = offset(rng), dip_chance = 0.01 * unit(rng);
+    std::vector<Point> pts;
+    int dipping = 0;
+    for (int k = 0; k < 250; ++k) {
+      if (dipping == 0 && unit(rng) < dip_chance) dipping = 3;
+      const double off = dipping > 0 ? dip(rng) : base + 0.01 * unit(rng);
+      if (dipping > 0) --dipping;
+      pts.push_back({270.0 + off, 5.0 + 1.1 * k});
+    }
+    bool plain = true;
+    for (size_t k = 1; k < pts.size() && plain; ++k) plain = waste.segment_in_waste(pts[k - 1], pts[k]);
+    ASSERT_EQ(waste.polyline_in_waste(pts), plain) << "run " << run;
+    in += plain ? 1 : 0;
+    ++total;
+  }
+  EXPECT_GT(in, 30u);  // both answers occur
+  EXPECT_LT(in, total - 30u);
+}
