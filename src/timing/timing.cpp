@@ -1,10 +1,14 @@
 #include "timing/timing.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace kerf::timing {
 namespace {
@@ -18,6 +22,22 @@ constexpr double kSameVertex = 1e-6;  // mm
 constexpr double kSameTime = 1e-9;  // s
 
 double unwrap_near(double theta, double ref) { return ref + std::remainder(theta - ref, 2 * kPi); }
+
+// The time law's vectors and the rows run to tens of MB at 10^5 vertices (gear: 512 k rows,
+// 33 MB) and are written once, front to back: faulted in 4 KiB at a time they cost ~8 k page
+// faults per 33 MB, each dear on a virtual machine. Asked for transparent huge pages (2 MiB on
+// x86-64; the kernel may refuse, then nothing changes), a reserved block faults in a few
+// hundred times. Gear at 10^5, --formats json: 25.8 k -> ~12 k minor faults (docs/performance.md).
+constexpr size_t kHugePageBytes = size_t{2} << 20;
+
+template <class T>
+void advise_huge_pages(const std::vector<T>& v) {
+  const auto begin = reinterpret_cast<uintptr_t>(v.data());
+  const uintptr_t end = begin + v.capacity() * sizeof(T);
+  const uintptr_t first = (begin + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+  const uintptr_t last = end & ~(kHugePageBytes - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint: errors ignored
+}
 
 // One straight piece of the path between consecutive distinct vertices.
 struct Seg {
@@ -110,6 +130,10 @@ class TimeLaw {
   }
 
   void flatten(const planner::Plan& plan) {
+    size_t points = 0;
+    for (const planner::PathRun& run : plan.path) points += run.points.size();
+    segs_.reserve(points);  // at most one segment a point
+    advise_huge_pages(segs_);
     bool have = false;
     planner::PathPoint cur;  // the last vertex kept, heading unwrapped
     for (const planner::PathRun& run : plan.path) {
@@ -186,6 +210,7 @@ class TimeLaw {
     }
     pieces_.clear();
     pieces_.reserve(2 * n);
+    advise_huge_pages(pieces_);
     for (size_t j = 0; j < n; ++j) {
       const Seg& s = segs_[j];
       for (int h = 0; h < 2; ++h) {
@@ -286,6 +311,7 @@ std::vector<TrajectoryRow> TimeLaw::rows() const {
   // vertices, 37 MB that growing by doubling would copy and fault in twice over). Pages
   // reserved beyond the last row are never touched, so they cost no memory.
   out.reserve(static_cast<size_t>(nodes_.back().depart / dt) + 5 * (n + 1) + 1);
+  advise_huge_pages(out);
   // Grid rows at multiples of dt in (t0, t1), leaving out those within kSameTime of an end
   // that has a row of its own.
   auto grid = [&](double t0, double t1, bool row_at_t0, bool row_at_t1, auto&& make) {
