@@ -1,9 +1,11 @@
 // `kerf plan INPUT... -o OUTDIR`: the command line of the pipeline (src/pipeline): options to
 // settings, inputs planned in parallel, one summary each (cli/plan_summary.hpp), the exit status.
 #include <malloc.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -42,18 +44,35 @@ struct PlanArgs {
   ReaderArgs reader;
 };
 
-// glibc's malloc maps every block over 128 KiB (up to 32 MiB as it adapts) afresh and returns
-// freed heap over 128 KiB to the kernel, so the plan's large vectors (the trajectory's rows,
-// the time law's pieces, the report's page polylines) fault their pages in again and again:
-// gear at 10^5 vertices took 40 k minor faults. Blocks up to 64 MiB come from the heap, and
-// up to 256 MiB of freed heap is kept for reuse: 24 k faults, 0.1 to 0.15 s less CPU on the
-// feature-rich 10^5 kinds, at ~7 MB more peak (docs/performance.md, End to end).
+// The heap a plan works in. glibc's malloc maps every block over 128 KiB (up to 32 MiB as it
+// adapts) afresh and returns freed heap over 128 KiB to the kernel, so the plan's large
+// vectors fault their pages in again and again; and every page is faulted in 4 KiB at a time,
+// dear on a virtual machine. So: blocks up to 64 MiB come from the heap, up to 256 MiB of freed
+// heap is kept for reuse, and the heap is grown once by kHugeHeapBytes, untouched, and that
+// stretch asked for transparent huge pages (2 MiB; the kernel may refuse, then nothing
+// changes but the faults). Gear at 10^5 vertices, default outputs: 40 k minor faults -> 24 k
+// (thresholds) -> 1.8 k (huge pages), CPU 1.43 -> 0.84 s (fastest of 3), peak +10 MB
+// (docs/performance.md, End to end). A limit (--max-memory) that refuses the growth only
+// leaves the heap as it was.
 constexpr int kMmapThresholdBytes = 64 << 20;
 constexpr int kTrimThresholdBytes = 256 << 20;
+constexpr int kHugeHeapBytes = 160 << 20;     // below the trim threshold: freed, it stays
+constexpr size_t kFirstBlockBytes = size_t{32} << 20;  // below the mmap threshold: from the heap
+constexpr int kDefaultTopPadBytes = 128 << 10;  // glibc's (mallopt(3))
+constexpr uintptr_t kHugePageBytes = uintptr_t{2} << 20;
 
-void keep_freed_memory() {
+void prepare_heap() {
   if (mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes) == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's cap
   mallopt(M_TRIM_THRESHOLD, kTrimThresholdBytes);
+  mallopt(M_TOP_PAD, kHugeHeapBytes);
+  if (void* block = std::malloc(kFirstBlockBytes)) {
+    // The block and the padding after it, up to the new end of the heap, are untouched.
+    const uintptr_t first = (reinterpret_cast<uintptr_t>(block) + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
+    const uintptr_t last = reinterpret_cast<uintptr_t>(::sbrk(0)) & ~(kHugePageBytes - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint
+    std::free(block);
+  }
+  mallopt(M_TOP_PAD, kDefaultTopPadBytes);
 }
 
 struct Outcome {
@@ -193,7 +212,7 @@ ExitStatus run_plan(const PlanArgs& args) {
     return ExitStatus::Usage;
   }
   if (!apply_memory_option(args.max_memory, "plan")) return ExitStatus::Failed;
-  keep_freed_memory();
+  prepare_heap();
   std::error_code ec;
   std::filesystem::create_directories(args.outdir, ec);
   if (ec) {
