@@ -70,42 +70,36 @@ EdgeIndex::EdgeIndex(std::vector<Segment> segments) : segments_(std::move(segmen
   static_assert(tuning::kEdgeIndexLeafSize < (1u << kCountBits));
   if (segments_.empty()) return;
   if (segments_.size() >= (kLeaf >> kCountBits)) throw std::length_error("EdgeIndex: more than 2^27 edges");
-  std::vector<uint32_t> order(segments_.size());
-  centres_.resize(segments_.size());
-  for (uint32_t i = 0; i < order.size(); ++i) {
-    order[i] = i;
-    centres_[i] = segments_[i].a + segments_[i].b;  // twice the centre: only compared
-  }
+  items_.reserve(segments_.size());
+  for (uint32_t i = 0; i < segments_.size(); ++i) items_.push_back({segments_[i].a, segments_[i].b, i});
   nodes_.reserve(segments_.size() / tuning::kEdgeIndexLeafSize + 1);
-  root_ = build(0, static_cast<uint32_t>(order.size()), order, root_box_);
-  centres_ = {};
-  items_.reserve(order.size());
-  for (uint32_t i : order) items_.push_back({segments_[i].a, segments_[i].b, i});
+  root_ = build(0, static_cast<uint32_t>(items_.size()), root_box_);
 }
 
 // Splits at the median centre along the longer side of the centres' box, down to leaves of
-// at most kEdgeIndexLeafSize segments. Returns the reference to the subtree, and its box.
-uint32_t EdgeIndex::build(uint32_t begin, uint32_t end, std::vector<uint32_t>& order, geometry::BBox& box) {
+// at most kEdgeIndexLeafSize segments; items_ ends in leaf order. Returns the reference to
+// the subtree, and its box.
+uint32_t EdgeIndex::build(uint32_t begin, uint32_t end, geometry::BBox& box) {
   if (end - begin <= tuning::kEdgeIndexLeafSize) {
     for (uint32_t k = begin; k < end; ++k) {
-      box.add(segments_[order[k]].a);
-      box.add(segments_[order[k]].b);
+      box.add(items_[k].a);
+      box.add(items_[k].b);
     }
     return kLeaf | begin << kCountBits | (end - begin);
   }
-  geometry::BBox centres;
-  for (uint32_t k = begin; k < end; ++k) centres.add(centres_[order[k]]);
+  geometry::BBox centres;  // of twice the centres: only compared
+  for (uint32_t k = begin; k < end; ++k) centres.add(items_[k].a + items_[k].b);
   const bool along_x = centres.xmax - centres.xmin >= centres.ymax - centres.ymin;
   const uint32_t mid = begin + (end - begin) / 2;
-  const auto by_centre = [this, along_x](uint32_t i, uint32_t j) {
-    const double ci = along_x ? centres_[i].x : centres_[i].y, cj = along_x ? centres_[j].x : centres_[j].y;
-    return ci < cj || (ci == cj && i < j);
+  const auto by_centre = [along_x](const Item& i, const Item& j) {
+    const double ci = along_x ? i.a.x + i.b.x : i.a.y + i.b.y, cj = along_x ? j.a.x + j.b.x : j.a.y + j.b.y;
+    return ci < cj || (ci == cj && i.index < j.index);
   };
-  std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, by_centre);
+  std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end, by_centre);
   const auto node = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back({});
   geometry::BBox sub[2];
-  const uint32_t left = build(begin, mid, order, sub[0]), right = build(mid, end, order, sub[1]);
+  const uint32_t left = build(begin, mid, sub[0]), right = build(mid, end, sub[1]);
   Node& n = nodes_[node];
   n.child[0] = left;
   n.child[1] = right;

@@ -38,12 +38,11 @@ class EdgeIndex {
     geometry::Point a, b;
     uint32_t index;  // into segments_
   };
-  uint32_t build(uint32_t begin, uint32_t end, std::vector<uint32_t>& order, geometry::BBox& box);
+  uint32_t build(uint32_t begin, uint32_t end, geometry::BBox& box);
 
   std::vector<geometry::cgal::Segment> segments_;
   std::vector<Node> nodes_;
   std::vector<Item> items_;  // segments in leaf order
-  std::vector<geometry::Point> centres_;  // while building: a + b of each segment
   uint32_t root_ = 0;
   geometry::BBox root_box_;
 };
