@@ -42,12 +42,35 @@ struct Prim {
   Point c;
   double r = 0.0;
   double sweep = 0.0;  // signed
+  // Derived once (finish()): a line's direction, an arc's start angle, and a box that every
+  // point param_on accepts lies in (the segment's, or the whole circle's, grown by
+  // kNearBox), so that the many points that lie nowhere near are passed over cheaply.
+  Point dir{1.0, 0.0};
+  double a0 = 0.0;
+  double xmin = 0.0, ymin = 0.0, xmax = 0.0, ymax = 0.0;
 };
+
+// More than kOnExact across a line and beyond its ends (2 kOnExact at most) or off a circle.
+constexpr double kNearBox = 10 * kOnExact;
+
+void finish(Prim& q) {
+  if (!q.arc) {
+    q.dir = {std::cos(q.start.theta), std::sin(q.start.theta)};
+    const Point e = q.start.p + q.dir * q.len;
+    q.xmin = std::min(q.start.p.x, e.x), q.xmax = std::max(q.start.p.x, e.x);
+    q.ymin = std::min(q.start.p.y, e.y), q.ymax = std::max(q.start.p.y, e.y);
+  } else {
+    q.a0 = std::atan2(q.start.p.y - q.c.y, q.start.p.x - q.c.x);
+    q.xmin = q.c.x - q.r, q.xmax = q.c.x + q.r, q.ymin = q.c.y - q.r, q.ymax = q.c.y + q.r;
+  }
+  q.xmin -= kNearBox, q.ymin -= kNearBox, q.xmax += kNearBox, q.ymax += kNearBox;
+}
 
 // Arc length from the primitive's start to p, when p lies on it.
 std::optional<double> param_on(const Prim& q, Point p) {
+  if (p.x < q.xmin || p.x > q.xmax || p.y < q.ymin || p.y > q.ymax) return std::nullopt;
   if (!q.arc) {
-    const Point t{std::cos(q.start.theta), std::sin(q.start.theta)};
+    const Point t = q.dir;
     const Point d = p - q.start.p;
     const double along = geometry::dot(d, t);
     if (std::abs(geometry::cross(t, d)) > kOnExact || along < -kOnExact || along > q.len + kOnExact)
@@ -55,7 +78,7 @@ std::optional<double> param_on(const Prim& q, Point p) {
     return std::clamp(along, 0.0, q.len);
   }
   if (std::abs(geometry::distance(p, q.c) - q.r) > kOnExact) return std::nullopt;
-  const double a0 = std::atan2(q.start.p.y - q.c.y, q.start.p.x - q.c.x);
+  const double a0 = q.a0;
   const double a = std::atan2(p.y - q.c.y, p.x - q.c.x);
   double delta = (q.sweep >= 0 ? a - a0 : a0 - a);
   delta -= 2 * kPi * std::floor(delta / (2 * kPi));  // [0, 2 pi)
@@ -340,6 +363,7 @@ class Writer {
         q.r = s.radius;
         q.sweep = s.sweep;
         if (q.arc && !(q.r > 0)) continue;
+        finish(q);
         prims_.push_back(q);
       }
       if (run.points.size() < 2) continue;
