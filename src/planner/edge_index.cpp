@@ -54,14 +54,21 @@ bool line_may_meet(Point a, Point d, double x0, double y0, double x1, double y1)
   return lo <= margin && hi >= -margin;
 }
 
-// Float bounds that contain [lo, hi].
+// The float at or below v, and at or above it (beyond float's range: its largest value or
+// an infinity, never an out-of-range conversion).
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+constexpr float kFloatInf = std::numeric_limits<float>::infinity();
 float down(double v) {
+  if (v > kFloatMax) return std::numeric_limits<float>::max();
+  if (v < -kFloatMax) return -kFloatInf;
   const auto f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) > v ? std::nextafter(f, -kFloatInf) : f;
 }
 float up(double v) {
+  if (v > kFloatMax) return kFloatInf;
+  if (v < -kFloatMax) return -std::numeric_limits<float>::max();
   const auto f = static_cast<float>(v);
-  return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) < v ? std::nextafter(f, kFloatInf) : f;
 }
 
 }  // namespace

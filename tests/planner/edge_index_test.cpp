@@ -75,6 +75,29 @@ TEST(EdgeIndex, AnswersAsTheSegmentTree) {
   EXPECT_EQ(want, got);
 }
 
+// Boxes are kept in floats rounded outwards: coordinates beyond float's range still bound.
+TEST(EdgeIndex, CoordinatesBeyondFloatsAnswerAsTheSegmentTree) {
+  std::vector<Segment> segs;
+  for (int k = 0; k < 40; ++k) {
+    const double x = 1e39 * (k % 2 ? 1 : -1) + 1e37 * k, y = 3e38 * (k % 3);
+    segs.push_back({{x, y}, {x + 2e37, y - 1e37}});
+    segs.push_back({{0.5 * k, 0.25 * k}, {0.5 * k + 1, 0.25 * k - 3}});
+  }
+  const geometry::cgal::SegmentTree tree(segs);
+  const EdgeIndex index(segs);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> near(-5.0, 25.0), far(-2e39, 2e39);
+  for (int k = 0; k < 2000; ++k) {
+    const Point q = k % 2 ? Point{near(rng), near(rng)} : Point{far(rng), far(rng)};
+    ASSERT_EQ(tree.nearest(q).distance, index.nearest(q).distance) << q.x << ", " << q.y;
+    const Point r = k % 2 ? Point{near(rng), near(rng)} : Point{far(rng), far(rng)};
+    std::vector<size_t> want = tree.intersected(q, r), got = index.intersected(q, r);
+    std::sort(want.begin(), want.end());
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(want, got);
+  }
+}
+
 TEST(EdgeIndex, EmptyMeetsNothing) {
   const EdgeIndex index({});
   EXPECT_TRUE(index.empty());
