@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -193,46 +195,49 @@ constexpr double kTieMargin = 1e-3;
 // product y = v * 10^d is within half an ulp of the exact scaled value, so whenever y's
 // fraction keeps kTieMargin from one half the nearest integer to y is the nearest integer to
 // the exact value. TrajectoryWriter.FastDecimalsAreToCharsDecimals (tests/timing) pins it.
-char* fixed_fast(char* buf, double v, int decimals) {
-  if (decimals > kMaxFastDecimals) return nullptr;
-  const double y = std::abs(v) * kPow10[decimals];
+template <int kDecimals>
+char* fixed_fast(char* buf, double v) {
+  static_assert(kDecimals > 0 && kDecimals <= kMaxFastDecimals);
+  constexpr double kScale = kPow10[kDecimals];
+  const double y = std::abs(v) * kScale;
   if (!(y < kFastLimit)) return nullptr;  // also NaN
   const double whole = std::floor(y), frac = y - whole;
   if (std::abs(frac - 0.5) < kTieMargin) return nullptr;
   const auto n = static_cast<uint64_t>(whole) + (frac > 0.5 ? 1u : 0u);
-  const auto scale = static_cast<uint64_t>(kPow10[decimals]);
+  constexpr auto kIntScale = static_cast<uint64_t>(kScale);
   char* p = buf;
   if (v < 0 && n != 0) *p++ = '-';  // a value that rounds to zero is written unsigned
-  const auto [end, ec] = std::to_chars(p, p + 24, n / scale);
-  p = end;
-  if (decimals == 0) return p;
+  p = std::to_chars(p, p + 24, n / kIntScale).ptr;
   *p++ = '.';
-  uint64_t rest = n % scale;
-  for (int i = decimals; i-- > 0;) {
-    p[i] = static_cast<char>('0' + rest % 10);
-    rest /= 10;
-  }
-  return p + decimals;
+  // The fraction's digits, zeros in front.
+  char digits[24];
+  const char* end = std::to_chars(digits, digits + sizeof digits, n % kIntScale).ptr;
+  const auto len = static_cast<size_t>(end - digits);
+  std::memset(p, '0', kDecimals - len);
+  std::memcpy(p + (kDecimals - len), digits, len);
+  return p + kDecimals;
 }
 
-void append_fixed(std::string& out, double v, int decimals) {
-  char buf[64];
-  if (const char* end = fixed_fast(buf, v, decimals)) {
-    out.append(buf, static_cast<size_t>(end - buf));
-    return;
+char* fixed_fast(char* buf, double v, int decimals) {
+  switch (decimals) {  // the columns' decimals (kFixedColumns); others go the general way
+    case 6: return fixed_fast<6>(buf, v);
+    case 9: return fixed_fast<9>(buf, v);
+    case 10: return fixed_fast<10>(buf, v);
+    default: return nullptr;
   }
+}
+
+// v with `decimals` digits after the point at p (room for 64 characters); returns the end.
+char* put_fixed(char* p, double v, int decimals) {
+  if (char* end = fixed_fast(p, v, decimals)) return end;
+  char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
   if (ec != std::errc()) throw std::invalid_argument("value too large to write: " + std::to_string(v));
   std::string_view s(buf, static_cast<size_t>(end - buf));
   // "-0.000000" reads back as zero but looks like a sign; write "0.000000".
   if (s.front() == '-' && s.find_first_not_of("-0.") == std::string_view::npos) s.remove_prefix(1);
-  out.append(s);
-}
-
-void append_int(std::string& out, int v) {
-  char buf[16];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, static_cast<size_t>(end - buf));
+  std::memcpy(p, s.data(), s.size());
+  return p + s.size();
 }
 
 void require_finite(double v, const char* what, size_t row) {
@@ -300,6 +305,7 @@ struct FixedColumn {
 constexpr FixedColumn kFixedColumns[] = {{&TrajectoryRow::t, "t", 6},     {&TrajectoryRow::x, "x", 6},
                                          {&TrajectoryRow::y, "y", 6},     {&TrajectoryRow::theta, "theta", 9},
                                          {&TrajectoryRow::v, "v", 6},     {&TrajectoryRow::kappa, "kappa", 10}};
+constexpr size_t kFixedColumnCount = std::size(kFixedColumns);
 
 // The magic line, the metadata line (validated here) and the column header.
 std::string header(const Trajectory& tr) {
@@ -320,17 +326,21 @@ void check_row(const TrajectoryRow& r, size_t i) {
     throw std::invalid_argument("trajectory row " + std::to_string(i) + ": kind must be one of O C I S L");
 }
 
+// One row, made in a buffer of its own and appended whole.
 void append_row(std::string& out, const TrajectoryRow& r) {
+  char row[kFixedColumnCount * 64 + 3 * 12 + 4];
+  char* p = row;
   for (const FixedColumn& c : kFixedColumns) {
-    append_fixed(out, r.*c.field, c.decimals);
-    out.push_back(',');
+    p = put_fixed(p, r.*c.field, c.decimals);
+    *p++ = ',';
   }
   for (int TrajectoryRow::*field : {&TrajectoryRow::dir, &TrajectoryRow::cut, &TrajectoryRow::section}) {
-    append_int(out, r.*field);
-    out.push_back(',');
+    p = std::to_chars(p, p + 12, r.*field).ptr;
+    *p++ = ',';
   }
-  out.push_back(r.kind);
-  out.push_back('\n');
+  *p++ = r.kind;
+  *p++ = '\n';
+  out.append(row, static_cast<size_t>(p - row));
 }
 
 // Rows are written in pieces of about this many bytes: the file (41 MB at 10^5 vertices) is
