@@ -15,10 +15,16 @@ Point right_normal(double theta) { return {std::sin(theta), -std::cos(theta)}; }
 
 // A disc of radius r centred at c lies in waste: its centre is in waste and no boundary
 // comes closer than r (less a tolerance for chords lying inside flattened arcs). In waste
-// the clearance is minus the depth, from the same nearest-edge query: one query, not two.
+// the clearance is minus the depth, so the disc is free when the depth is at most
+// -(r - eps): a bound from the depth grid often says so, or not, without a query at c
+// (consecutive samples' disc centres share cells).
 bool disc_free(const WasteMap& waste, Point c, double r, double eps) {
-  const double d = waste.depth(c);
-  return d < 0 && -d >= r - eps;
+  const double level = -(r - eps);
+  if (!(level < 0)) {
+    const double d = waste.depth(c);
+    return d < 0 && -d >= r - eps;
+  }
+  return !waste.deeper_than(c, level);
 }
 
 // The straight segment between two disc centres keeps a disc of (nearly) radius r in waste,
