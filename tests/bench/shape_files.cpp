@@ -58,8 +58,11 @@ void write_svg(const std::vector<geometry::SourceLoop>& loops, const std::string
                "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.3fmm\" "
                "height=\"%.3fmm\" viewBox=\"%.3f %.3f %.3f %.3f\">\n",
                w, h, box.xmin - 10, -box.ymax - 10, w, h);
+  // Line art (fill="none"), not filled paths: each loop is its own <path>, and filled ones
+  // would paint the holes over, so kerf would read the sheet's parts without their holes.
+  // As line art the loops' nesting decides what is a hole, as in the in-memory shapes.
   for (const auto& l : loops) {
-    std::fputs("<path d=\"M", f.get());
+    std::fputs("<path fill=\"none\" stroke=\"black\" d=\"M", f.get());
     for (const Point& p : l.points) std::fprintf(f.get(), " %.4f %.4f", p.x, -p.y);
     std::fputs(" Z\"/>\n", f.get());
   }
