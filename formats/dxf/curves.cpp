@@ -42,6 +42,15 @@ void Builder::ellipse(size_t id, const std::string& layer, const Context& ctx, c
     m = ctx.m.after(Affine::translate(e.c)).after(refl).after(Affine::translate(-1.0 * e.c));
   }
   double t0 = e.t0, t1 = e.t1;
+  // A parameter far outside a turn is a corrupt file's (fuzz_dxf found 4.4e97): adding 2 pi to
+  // it changes nothing, and the loops below never ended. Beyond two turns either way, both are
+  // taken to one turn by fmod, which is exact, so the loops run at most twice; within two
+  // turns nothing changes (a file's 6.28318530718 for 2 pi must stay a full ellipse).
+  constexpr double kParameterKept = 4 * kPi;
+  if (std::abs(t0) > kParameterKept || std::abs(t1) > kParameterKept) {
+    t0 = std::fmod(t0, 2 * kPi);
+    t1 = std::fmod(t1, 2 * kPi);
+  }
   while (t1 <= t0) t1 += 2 * kPi;
   while (t1 - t0 > 2 * kPi + 1e-12) t1 -= 2 * kPi;
   const bool full = std::abs(t1 - t0 - 2 * kPi) < 1e-9;

@@ -412,6 +412,30 @@ TEST(DxfEntities, PartialEllipseAndNegativeExtrusion) {
   expect_loop(loop_near(d, 600, 50), kPi * 5000, 100 * kPi + 200, 500, 0, 700, 100);
 }
 
+// fuzz_dxf: an ELLIPSE whose start parameter was 4.4e97 hung the reader (adding 2 pi to it
+// until it passed the end parameter never did). Parameters far outside a turn are taken to
+// one turn: the same half ellipse as its parameters within the first turn.
+TEST(DxfEntities, EllipseParametersFarOutsideATurnAreOneTurn) {
+  TempDir dir;
+  const double far_start = 7e96 * 2 * kPi;  // far beyond where adding 2 pi changes a double
+  const double t0 = std::fmod(far_start, 2 * kPi);
+  // Half the ellipse (a = 150, b = 75) from t0, closed by the chord between its ends.
+  const Point end{150 * std::cos(t0), 75 * std::sin(t0)};
+  const auto half = [&](double start) {
+    Dxf dxf;
+    dxf.entity("ELLIPSE").xy(10, {0, 0}).xy(11, {150, 0}).g(40, 0.5).g(41, start).g(42, t0 + kPi);
+    dxf.line(-1.0 * end, end);
+    return read_dxf(dir.write("far.dxf", dxf.text()), {});
+  };
+  const Drawing far = half(far_start), near = half(t0);
+  ASSERT_EQ(far.outline.loops.size(), 1u);
+  ASSERT_EQ(near.outline.loops.size(), 1u);
+  const auto& a = far.outline.loops[0].points;
+  const auto& b = near.outline.loops[0].points;
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_LT(kerf::geometry::distance(a[i], b[i]), 1e-9) << i;  // fmod's rounding
+}
+
 TEST(DxfEntities, InsertArraysMirrorsAndBasePoint) {
   TempDir dir;
   Dxf dxf;
