@@ -146,31 +146,45 @@ LoopOutcome cut_with_s_sections(LoopCutter& cut, const Reach& reach) {
     }
     starts.push_back(s);
   }
-  bool started = false;
+  bool started = false;  // the blade is on this loop
+  bool entered = false;  // it has been
+  bool left = false;     // a link has left the chain it entered at
   int last_section = -1;
   for (const ChainVisit& v : order_chains(starts)) {
     const Chain& c = lc.chains[v.chain];
     const size_t k0 = v.dir > 0 ? c.seq[c.ja] : c.seq[c.jb];
     const Pose s = cut.pose_of(k0, v.dir);
-    // Where the cut starts, the start is free: a dead end may come first if that turns
-    // round for less.
-    if (!started)
+    if (started) {
+      if (cut.link_backing_up(s, MoveKind::Link, -1, LinkEnds{last_section, cut.section_of(k0)},
+                              cut.path().kerf_stack()))
+        left = true;
+      else if (left)
+        continue;
+      else {
+        started = false;  // hemmed in where it entered (a crest of a noisy curve): enter again here
+        last_section = -1;
+      }
+    }
+    if (!started) {
+      // Where the cut starts, the start is free: a dead end may come first if that turns
+      // round for less.
       if (const std::optional<DeadEndFirst> d = choose_dead_end_first(cut, c, v.dir);
           d && reach(cut.pose_of(d->lead.samples.front(), d->lead.dir))) {
-        started = true;
+        started = entered = true;
+        left = false;
         if (const std::optional<int> last = cut_dead_end_first(cut, c, v.dir, *d)) last_section = *last;
         continue;
       }
-    if (!started) {
-      if (!reach(s)) return LoopOutcome::NoEntry;
-      started = true;
-    } else if (!cut.link_backing_up(s, MoveKind::Link, -1, LinkEnds{last_section, cut.section_of(k0)},
-                                    cut.path().kerf_stack())) {
-      continue;
+      if (!reach(s)) {
+        if (!entered) return LoopOutcome::NoEntry;
+        continue;
+      }
+      started = entered = true;
+      left = false;
     }
     if (const std::optional<int> last = cut_chain(cut, c, v.dir)) last_section = *last;
   }
-  return started ? LoopOutcome::Planned : LoopOutcome::NoEntry;
+  return entered ? LoopOutcome::Planned : LoopOutcome::NoEntry;
 }
 
 }  // namespace

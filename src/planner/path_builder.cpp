@@ -15,7 +15,10 @@ void PathBuilder::end_cut() {
 
 void PathBuilder::begin_cut(const geometry::Pose& pose) {
   end_cut();
-  ++cut_;
+  // A cut that only placed the blade (its start led nowhere) is replaced, not left empty.
+  if (!steps_.empty() && steps_.size() - 1 == cut_begin_) steps_.pop_back();
+  else ++cut_;
+  cut_begin_ = steps_.size();
   Step s;
   s.pt.pose = pose;
   s.kind = MoveKind::Link;

@@ -21,7 +21,7 @@ class PathBuilder {
 
   bool empty() const { return steps_.empty(); }
   // Starts a new cut at `pose` (the first call, a pilot hole, or a plunge); ends the one
-  // before it first.
+  // before it first, or replaces it if it only placed the blade.
   void begin_cut(const geometry::Pose& pose);
   // Ends the current cut: the blade is lifted out where it stops, so backing out of the
   // last dead end is dropped. Nothing may be appended to the cut afterwards.
@@ -45,6 +45,7 @@ class PathBuilder {
   std::vector<std::vector<DubinsSegment>> exact_;
   std::vector<size_t> stack_;
   int cut_ = -1;
+  size_t cut_begin_ = 0;  // the step that placed the blade for the current cut
 };
 
 }  // namespace kerf::planner

@@ -439,7 +439,8 @@ void cut_branch(LoopCutter& cut, const Branch& b) {
     const std::vector<Pose> poses = branch_poses(b.legs);
     for (size_t k = 1; k < poses.size(); ++k) {
       const double ds = geometry::distance(poses[k - 1].p, poses[k].p);
-      const double kappa = ds > 0 ? (poses[k].theta - poses[k - 1].theta) / ds : 0.0;
+      // Headings wrap at +-pi: the turn between two poses is the wrapped difference.
+      const double kappa = ds > 0 ? geometry::wrap_angle(poses[k].theta - poses[k - 1].theta) / ds : 0.0;
       path.step(poses[k], kappa, MoveKind::S, b.section, 1);
       for (const auto& [idx, sub] : b.subs)
         if (idx == k) cut_branch(cut, sub);

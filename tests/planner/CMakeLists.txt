@@ -30,3 +30,6 @@ kerf_test(kerf_solvers_test SOURCES solvers_test.cpp DEPS kerf_planner)
 
 # The paper's cardioid drawn 20 ways: complete, the cusp tip reached, travel within 1 %.
 kerf_test(kerf_cardioid_test SOURCES cardioid_test.cpp DEPS kerf_planner kerf_timing kerf_check)
+
+# A noisy blob whose first chain's start leads nowhere: the loop is still cut.
+kerf_test(kerf_noisy_start_test SOURCES noisy_start_test.cpp DEPS kerf_planner kerf_timing kerf_check)
