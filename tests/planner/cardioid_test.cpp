@@ -12,6 +12,7 @@
 #include "check/check.hpp"
 #include "path_distance.hpp"
 #include "planner/section_planner.hpp"
+#include "time_and_check.hpp"
 #include "timing/timing.hpp"
 
 using namespace kerf;
@@ -89,12 +90,7 @@ TEST(Cardioid, SamePlanHoweverItIsDrawn) {
     ASSERT_EQ(links.size(), 1u);
     EXPECT_GT(links[0]->points.front().pose.p.y * links[0]->points.back().pose.p.y, 0.0);
     EXPECT_LE(plan.total_length(), kTravelMm);
-    formats::TrajectoryMeta meta;
-    meta.source = "cardioid";
-    meta.kerf_version = "test";
-    std::vector<geometry::Polyline> unreachable;
-    for (const auto& u : plan.unreachable) unreachable.push_back(u.points);
-    const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), outline, unreachable, {});
+    const check::CheckReport r = test::time_and_check(plan, outline, "cardioid");
     EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
     lo = std::min(lo, plan.total_length());
     hi = std::max(hi, plan.total_length());

@@ -15,6 +15,7 @@
 
 #include "check/check.hpp"
 #include "planner/section_planner.hpp"
+#include "time_and_check.hpp"
 #include "timing/timing.hpp"
 
 using namespace kerf;
@@ -76,12 +77,7 @@ TEST(NoisyStart, CSectionsAreCutWhereverTheEntryIsHemmedIn) {
     // A quarter: well below the 34 % measured, far above the 0 before.
     EXPECT_GE(4 * c_cut.size(), c_sections.size()) << c_cut.size() << " of " << c_sections.size() << " C sections cut";
     EXPECT_GT(plan.cutting_length(), 10.0 * outline_length(outline));  // S branches included
-    formats::TrajectoryMeta meta;
-    meta.source = "noisy";
-    meta.kerf_version = "test";
-    std::vector<geometry::Polyline> unreachable;
-    for (const auto& u : plan.unreachable) unreachable.push_back(u.points);
-    const check::CheckReport r = check::check_trajectory(timing::time_plan(plan, {}, meta), outline, unreachable, {});
+    const check::CheckReport r = test::time_and_check(plan, outline, "noisy");
     EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front().message);
   }
 }

@@ -8,6 +8,7 @@
 #include "check/check.hpp"
 #include "planner/section_planner.hpp"
 #include "random_shapes.hpp"
+#include "time_and_check.hpp"
 #include "timing/timing.hpp"
 
 using namespace kerf;
@@ -37,14 +38,8 @@ check::CheckReport plan_and_check(const geometry::Outline& outline, double rmin,
   if (const char* k = std::getenv("KERF_RANDOM_KERF")) cfg.kerf = std::strtod(k, nullptr);
   cfg.pilot_holes = pilot_holes;
   const planner::Plan plan = planner::SectionPlanner(cfg).solve(outline);
-  formats::TrajectoryMeta meta;
-  meta.source = "random";
-  meta.kerf_version = "test";
-  const formats::Trajectory traj = timing::time_plan(plan, {}, meta);
-  std::vector<geometry::Polyline> unreachable;
-  for (const auto& u : plan.unreachable) unreachable.push_back(u.points);
   if (out) *out = plan;
-  return check::check_trajectory(traj, outline, unreachable, {});
+  return test::time_and_check(plan, outline, "random");
 }
 
 class RandomShapes : public ::testing::TestWithParam<unsigned> {};
