@@ -1,13 +1,12 @@
 // `kerf plan INPUT... -o OUTDIR`: the command line of the pipeline (src/pipeline): options to
 // settings, inputs planned in parallel, one summary each (cli/plan_summary.hpp), the exit status.
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -23,6 +22,7 @@
 #include "formats/input_error.hpp"
 #include "formats/profile.hpp"
 #include "pipeline/pipeline.hpp"
+#include "timing/huge_pages.hpp"
 
 namespace kerf::cli {
 namespace {
@@ -59,7 +59,6 @@ constexpr int kTrimThresholdBytes = 256 << 20;
 constexpr int kHugeHeapBytes = 160 << 20;     // below the trim threshold: freed, it stays
 constexpr size_t kFirstBlockBytes = size_t{32} << 20;  // below the mmap threshold: from the heap
 constexpr int kDefaultTopPadBytes = 128 << 10;  // glibc's (mallopt(3))
-constexpr uintptr_t kHugePageBytes = uintptr_t{2} << 20;
 
 void prepare_heap() {
   if (mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes) == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's cap
@@ -67,9 +66,8 @@ void prepare_heap() {
   mallopt(M_TOP_PAD, kHugeHeapBytes);
   if (void* block = std::malloc(kFirstBlockBytes)) {
     // The block and the padding after it, up to the new end of the heap, are untouched.
-    const uintptr_t first = (reinterpret_cast<uintptr_t>(block) + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
-    const uintptr_t last = reinterpret_cast<uintptr_t>(::sbrk(0)) & ~(kHugePageBytes - 1);
-    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint
+    const auto* heap_end = static_cast<const char*>(::sbrk(0));
+    timing::advise_huge_pages(block, static_cast<size_t>(heap_end - static_cast<const char*>(block)));
     std::free(block);
   }
   mallopt(M_TOP_PAD, kDefaultTopPadBytes);

@@ -1,7 +1,5 @@
 #include "timing/timing.hpp"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "timing/huge_pages.hpp"
 
 namespace kerf::timing {
 namespace {
@@ -24,19 +24,12 @@ constexpr double kSameTime = 1e-9;  // s
 double unwrap_near(double theta, double ref) { return ref + std::remainder(theta - ref, 2 * kPi); }
 
 // The time law's vectors and the rows run to tens of MB at 10^5 vertices (gear: 512 k rows,
-// 33 MB) and are written once, front to back: faulted in 4 KiB at a time they cost ~8 k page
-// faults per 33 MB, each dear on a virtual machine. Asked for transparent huge pages (2 MiB on
-// x86-64; the kernel may refuse, then nothing changes), a reserved block faults in a few
-// hundred times. Gear at 10^5, --formats json: 25.8 k -> ~12 k minor faults (docs/performance.md).
-constexpr size_t kHugePageBytes = size_t{2} << 20;
-
+// 33 MB) and are written once, front to back: asked for huge pages, a reserved block faults in
+// a few hundred times instead of ~8 k per 33 MB. Gear at 10^5, --formats json: 25.8 k -> ~12 k
+// minor faults (docs/performance.md).
 template <class T>
 void advise_huge_pages(const std::vector<T>& v) {
-  const auto begin = reinterpret_cast<uintptr_t>(v.data());
-  const uintptr_t end = begin + v.capacity() * sizeof(T);
-  const uintptr_t first = (begin + kHugePageBytes - 1) & ~(kHugePageBytes - 1);
-  const uintptr_t last = end & ~(kHugePageBytes - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint: errors ignored
+  timing::advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
 // One straight piece of the path between consecutive distinct vertices.
