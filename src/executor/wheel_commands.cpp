@@ -20,6 +20,10 @@ constexpr double kPriorOffsetSigma = 2.0;  // mm/s
 // 20 Hz) in memory, so a drifting motor is followed within a few turns of a circle.
 constexpr double kForgetting = 0.995;
 // A measurement this far from the prediction is a fault or a pause, not calibration data.
+// It must be this far from the prior's prediction too: a gate around the current estimate
+// alone locks a wrong estimate in, refusing every true measurement from then on (seen on the
+// 40 mm circle, right gain stuck 20 % low). Pinned by
+// RunWheelCommands.EstimatorIgnoresOutliers and EstimatorComesBackFromAWrongEstimate.
 constexpr double kOutlier = 8.0;  // mm/s
 // An early command's speed stays this far above the pause law's slow_below: the wheel's true
 // speed differs from the calibration's by up to a couple of mm/s, and just below slow_below
@@ -50,9 +54,9 @@ WheelEstimator::WheelEstimator(const WheelCalibration& prior)
       p_{kPriorGainSigma * kPriorGainSigma, 0.0, 0.0, kPriorOffsetSigma * kPriorOffsetSigma} {}
 
 void WheelEstimator::update(double command, double measured) {
-  const double predicted = cal_.gain * command + cal_.offset;
-  const double error = measured - predicted;
-  if (std::abs(error) > kOutlier) return;
+  const double error = measured - (cal_.gain * command + cal_.offset);
+  const double prior_error = measured - (prior_.gain * command + prior_.offset);
+  if (std::abs(error) > kOutlier && std::abs(prior_error) > kOutlier) return;
   // phi = (command, 1); P phi:
   const double pp0 = p_[0] * command + p_[1];
   const double pp1 = p_[2] * command + p_[3];

@@ -17,10 +17,14 @@ int sign(int v) { return (v > 0) - (v < 0); }
 
 void WheelObserver::record(double t, int left, int right, bool steady) {
   const bool moving = std::abs(left) >= s_.dead_band && std::abs(right) >= s_.dead_band;
-  if (!sent_.empty()) {
-    const Sent& prev = sent_.back();
-    if (sign(prev.left) != sign(left) || sign(prev.right) != sign(right)) steady = false;
-  }
+  // Before the first command the wheels stood still: starting them is a pause like a stop's
+  // end (a motor may start the other way from how it last turned, and pause for it). Seen on
+  // the 40 mm circle: a measurement from the first second of the run, inner wheel still
+  // paused, set the right gain 20 % low, and the estimate's outlier gate then refused every
+  // true measurement (8 mm cross-track instead of 1). Pinned by
+  // RunWheelObserver.AStartFromRestIsAPause.
+  const Sent prev = sent_.empty() ? Sent{t, 0, 0, false} : sent_.back();
+  if (sign(prev.left) != sign(left) || sign(prev.right) != sign(right)) steady = false;
   if (!steady || !moving) last_unsteady_ = t;
   sent_.push_back({t, left, right, steady && moving});
   while (!sent_.empty() && sent_.front().t < t - kKeepSeconds) sent_.pop_front();

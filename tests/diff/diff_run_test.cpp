@@ -24,9 +24,10 @@ const std::string kPlan = KERF_SOURCE_DIR "/tests/data/run/circle_r40.traj.csv";
 constexpr double kTimeScale = 2.0;
 constexpr const char* kRelaxedLimits = "silent_after = 0.6\n";
 constexpr const char* kRelaxedPose = "stale_after = 0.6\n";
-// The simulator's robot follows a 40 mm circle within a few mm (docs/executor.md); a diff
-// that matched to the wrong place would be off by tens of mm.
-constexpr double kPeakWithinMm = 10.0;
+// The simulator's robot follows a 40 mm circle to about 1 mm as the run log sees it (pose
+// noise included; docs/executor.md); a diff that matched to the wrong place would be off by
+// tens of mm, and a wheel calibration locked 20 % off gave 8 to 9 mm.
+constexpr double kPeakWithinMm = 3.0;
 
 std::string relaxed_profile(const td::TempDir& dir) {
   std::ifstream in(KERF_SOURCE_DIR "/samples/create.toml");
@@ -57,8 +58,8 @@ TEST(DiffRun, TheLogsOfARealRun) {
   ASSERT_TRUE(std::filesystem::exists(truth)) << run.out;
   const bool whole = run.status == 0;
   for (const auto& [file, kind] : {std::pair{log, "run"}, std::pair{truth, "truth"}}) {
-    // Coverage within the same bound as the peak: a machine busy with builds can leave the
-    // robot more than the 1 mm default off for most of a lap (CI saw 15 %), but not 10 mm.
+    // Coverage within the same bound as the peak: the run log's pose noise alone is about
+    // 1 mm, the default tolerance, so most of a lap is within 1 mm only on a quiet machine.
     const auto r = kerf::test::run_process(std::string(KERF_EXE) + " diff --json --coverage-tol " +
                                            std::to_string(kPeakWithinMm) + " " + kPlan + " " + file + " -o " +
                                            (dir / (std::string(kind) + ".png")).string());

@@ -149,7 +149,9 @@ TEST(RunEndToEnd, WholeProgramOnTheSimulator) {
   EXPECT_LT(std::abs(truth.back().ur), kStillSpeed);
   const auto plan = kerf::formats::read_trajectory(kPlan);
   const auto f = kerf::test::truth_vs_plan(plan.rows, truth);
-  EXPECT_LT(f.peak, 15.0) << "peak " << f.peak;  // the abort limit: this run must stay well inside
+  // The abort limit is 15 mm; this run tracks to about 0.4 mm (docs/executor.md, Figures).
+  // 3 mm keeps a loaded machine's margin and fails a calibration locked 20 % off (8 to 9 mm).
+  EXPECT_LT(f.peak, 3.0) << "peak " << f.peak;
   const std::string bytes = kerf::test::read_bytes(p.capture);
   ASSERT_GE(bytes.size(), 5u);
   EXPECT_EQ(bytes.substr(bytes.size() - 5), kZeroDrive);

@@ -1,11 +1,13 @@
 // The wheel-command layer: the calibration's inverse, error-diffusion rounding, no
-// unplanned reversals, the early reversal command at planned stops, and the estimator.
+// unplanned reversals, the early reversal command at planned stops, the estimator, and the
+// observer that feeds it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "executor/wheel_commands.hpp"
+#include "executor/wheel_observer.hpp"
 
 using namespace kerf::executor;
 
@@ -185,4 +187,49 @@ TEST(RunWheelCommands, EstimatorIgnoresOutliers) {
   for (int i = 0; i < 100; ++i) est.update(30.0, 0.0);  // a stalled wheel: not calibration data
   EXPECT_DOUBLE_EQ(est.calibration().gain, 0.855);
   EXPECT_EQ(est.updates(), 0);
+}
+
+TEST(RunWheelCommands, EstimatorComesBackFromAWrongEstimate) {
+  // Measurements that each pass the gate walk the right gain 20 % low (a start-up transient
+  // did this on the 40 mm circle); the motor's true speeds then lie more than the gate from
+  // the estimate, but on the prior, and must still be taken.
+  const WheelCalibration prior{0.7337, -0.611, 5.0};
+  WheelEstimator est(prior);
+  for (int i = 0; i < 40 && est.calibration().gain > 0.6; ++i) est.update(100.0, est.calibration().actual(100) - 7.0);
+  ASSERT_LT(est.calibration().gain, 0.62);
+  ASSERT_GT(std::abs(prior.actual(160) - est.calibration().actual(160)), 8.0);  // past the gate
+  for (int i = 0; i < 200; ++i) est.update(160.0, prior.actual(160));
+  EXPECT_NEAR(est.calibration().actual(160), prior.actual(160), 0.5);
+}
+
+namespace {
+// Poses of a robot on a circle, both wheels steady, on a 100 Hz feed.
+std::vector<PoseSample> steady_poses(double from, double to, double left, double right, double wheel_base) {
+  std::vector<PoseSample> poses;
+  const double v = 0.5 * (left + right), omega = (right - left) / wheel_base;
+  for (double t = from; t <= to; t += 0.01) {
+    const double theta = omega * t;
+    poses.push_back({t, v / omega * std::sin(theta), v / omega * (1.0 - std::cos(theta)), theta});
+  }
+  return poses;
+}
+}  // namespace
+
+TEST(RunWheelObserver, AStartFromRestIsAPause) {
+  const WheelObserverSettings s{};
+  WheelObserver observer(s);
+  const double left = -60.0, right = 110.0;
+  const double first_allowed = s.quiet_after_pause + s.window + s.delay;
+  int measured = 0;
+  for (double now = 0.0; now < first_allowed + 1.0; now += 0.05) {
+    observer.record(now, static_cast<int>(left), static_cast<int>(right), true);
+    const auto poses = steady_poses(std::max(0.0, now - s.window), now, left, right, s.wheel_base);
+    const auto obs = observer.observe(now, poses);
+    if (!obs) continue;
+    EXPECT_GE(now, first_allowed - 1e-9) << "measured while the wheels were starting";
+    EXPECT_NEAR(obs->right_measured, right, 0.5);
+    EXPECT_NEAR(obs->left_measured, left, 0.5);
+    ++measured;
+  }
+  EXPECT_GT(measured, 10);  // once started, it measures every period
 }
