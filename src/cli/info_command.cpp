@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "cli/commands.hpp"
 #include "cli/memory_option.hpp"
+#include "cli/process_heap.hpp"
 #include "cli/read_options.hpp"
 #include "formats/readers.hpp"
 #include "geometry/ring.hpp"
@@ -54,6 +55,7 @@ void print_text(const formats::Drawing& d) {
 
 ExitStatus run_info(const InfoArgs& args) {
   if (!apply_memory_option(args.max_memory, "info")) return ExitStatus::Failed;
+  prepare_heap();  // after the limit: a limit that refuses the growth leaves the heap as it was
   nlohmann::json files = nlohmann::json::array();
   ExitStatus status = ExitStatus::Ok;
   for (const std::string& f : args.files) {

@@ -8,7 +8,7 @@ set(KERF_BENCH_SOURCES
 kerf_library(kerf_bench_shapes SOURCES shapes.cpp shape_files.cpp
   PUBLIC_DEPS kerf_geometry PRIVATE_DEPS PkgConfig::CAIRO)
 # One measurement per process (peak memory of that drawing alone): driven by scale.py.
-kerf_executable(kerf_scale SOURCES scale_main.cpp DEPS kerf_bench_shapes kerf_planner kerf_formats)
+kerf_executable(kerf_scale SOURCES scale_main.cpp DEPS kerf_bench_shapes kerf_planner kerf_formats kerf_process_heap)
 
 add_executable(kerf_bench ${KERF_BENCH_SOURCES})
 kerf_apply_flags(kerf_bench)

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "tests/bench/shapes.hpp"
+#include "cli/process_heap.hpp"
 #include "formats/readers.hpp"
 #include "geometry/outline.hpp"
 #include "planner/curve.hpp"
@@ -122,6 +123,7 @@ int write(const std::string& format, ShapeKind kind, std::size_t n, const std::s
 }
 
 int read(const std::string& file) {
+  kerf::cli::prepare_heap();  // as kerf plan and kerf info read: the reader's own cost, not glibc's defaults
   std::size_t loops = 0, points = 0;
   const Timing seconds = fastest([&] {
     const kerf::formats::Drawing d = kerf::formats::read_drawing(file, kerf::formats::ReadOptions{});
