@@ -19,7 +19,13 @@ SignalWatch::SignalWatch() {
   if (::sigprocmask(SIG_BLOCK, &set, &old_) != 0)
     throw OutputError(std::string("sigprocmask: ") + std::strerror(errno));
   fd_ = ::signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
-  if (fd_ < 0) throw OutputError(std::string("signalfd: ") + std::strerror(errno));
+  if (fd_ < 0) {
+    // The destructor does not run for a constructor that throws: restore the mask here, or
+    // SIGINT and SIGTERM would stay blocked and the process could not be stopped by them.
+    const int error = errno;
+    ::sigprocmask(SIG_SETMASK, &old_, nullptr);
+    throw OutputError(std::string("signalfd: ") + std::strerror(error));
+  }
 }
 
 SignalWatch::~SignalWatch() {
