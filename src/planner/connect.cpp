@@ -13,15 +13,36 @@ using geometry::Point;
 using geometry::Pose;
 constexpr double kPi = std::numbers::pi;
 
-// Shortest word that stays in waste, if any (at most `limit` long).
+// Shortest word that stays in waste, if any (shorter than `limit`). With a memo, the words
+// it already found leave the waste are not tested again, and a word found is rebuilt from
+// its solution: the same path, bit for bit.
 std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const ConnectContext& ctx,
                                         double limit = INFINITY) {
+  bool fresh = true;
+  LegMemo::Entry* known = ctx.legs ? &ctx.legs->slot(a, b, fresh) : nullptr;
+  if (known && !fresh) {
+    if (known->found)
+      return known->word.length < limit ? std::optional(dubins_build(a, ctx.rmin, known->word)) : std::nullopt;
+    if (known->searched_below >= limit) return std::nullopt;
+  }
+  const double skip_below = known ? known->searched_below : 0.0;
   // Each word's geometry is built only when it is tested.
   for (const DubinsSolution& s : dubins_solutions_by_length(a, b, ctx.rmin)) {
-    if (s.length >= limit) break;
+    if (s.length >= limit) {
+      if (known) known->searched_below = limit;
+      return std::nullopt;
+    }
+    if (s.length < skip_below) continue;  // tested before: it left the waste
     DubinsPath p = dubins_build(a, ctx.rmin, s);
-    if (ctx.waste->path_in_waste(p)) return p;
+    if (ctx.waste->path_in_waste(p)) {
+      if (known) {
+        known->found = true;
+        known->word = s;
+      }
+      return p;
+    }
   }
+  if (known) known->searched_below = INFINITY;
   return std::nullopt;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/dubins.hpp"
+#include "planner/leg_memo.hpp"
 #include "planner/plan.hpp"
 #include "planner/waste_map.hpp"
 
@@ -24,6 +25,8 @@ struct ConnectContext {
   double rmin = 0.0;
   // Poses in open waste a search may pass through (centres of reorientation discs).
   std::vector<geometry::Point> via_points;
+  // Optional: legs already searched (filled by const searches; one plan, one thread).
+  LegMemo* legs = nullptr;
 };
 
 enum class ConnectLevel {

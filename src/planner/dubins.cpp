@@ -471,6 +471,51 @@ bool visit_samples(const DubinsPath& path, double max_step, double chord_toleran
   return true;
 }
 
+PathSamples::PathSamples(const DubinsPath& path, double max_step, double chord_tolerance) : path_(path) {
+  if (!(max_step > 0.0)) throw std::invalid_argument("dubins sample: max_step must be > 0");
+  if (!(chord_tolerance > 0.0))
+    throw std::invalid_argument("dubins sample: chord_tolerance must be > 0");
+  double arc = 0.0;
+  for (std::size_t si = 0; si < path.segments.size(); ++si) {
+    const DubinsSegment& seg = path.segments[si];
+    if (!(seg.length > 0.0)) continue;
+    // The pieces of visit_samples, by the same arithmetic.
+    double step = max_step;
+    if (seg.kind != SegmentKind::Straight && chord_tolerance < 2.0 * seg.radius) {
+      const double a = 2.0 * std::acos(1.0 - chord_tolerance / seg.radius);
+      step = std::min(step, a * seg.radius);
+    }
+    const double pieces = std::ceil(seg.length / step);
+    const std::size_t n = pieces < 1.0 ? 1 : static_cast<std::size_t>(pieces);
+    pieces_[npieces_++] = Piece{si, count_, n, arc};
+    count_ += n;
+    arc += seg.length;
+  }
+}
+
+const PathSamples::Piece& PathSamples::piece_of(std::size_t i) const {
+  std::size_t p = 0;
+  while (p + 1 < npieces_ && i >= pieces_[p + 1].first) ++p;
+  return pieces_[p];
+}
+
+Pose PathSamples::pose(std::size_t i) const {
+  if (i == 0) return path_.start;
+  const Piece& pc = piece_of(i);
+  const DubinsSegment& seg = path_.segments[pc.seg];
+  const std::size_t k = i - pc.first + 1;
+  if (k == pc.n) return seg.end;
+  return pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(pc.n)));
+}
+
+double PathSamples::arc(std::size_t i) const {
+  if (i == 0) return 0.0;
+  const Piece& pc = piece_of(i);
+  const double len = path_.segments[pc.seg].length;
+  const std::size_t k = i - pc.first + 1;
+  return pc.start_arc + len * (static_cast<double>(k) / static_cast<double>(pc.n));
+}
+
 std::vector<Pose> sample(const DubinsPath& path, double max_step, double chord_tolerance) {
   std::vector<Pose> out;
   visit_samples(path, max_step, chord_tolerance, [&out](const Pose& p) {

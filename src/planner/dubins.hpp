@@ -128,4 +128,27 @@ std::vector<Pose> sample(const DubinsPath& path, double max_step,
 bool visit_samples(const DubinsPath& path, double max_step, double chord_tolerance,
                    const std::function<bool(const Pose&)>& visit);
 
+// The same poses by index, each made only when asked for (bit for bit as sample() makes it),
+// with its arc length from the start: a test that knows a stretch of path lies in a disc
+// skips the poses in it without making them. Holds a reference to the path.
+class PathSamples {
+ public:
+  PathSamples(const DubinsPath& path, double max_step, double chord_tolerance);
+  std::size_t size() const { return count_; }
+  Pose pose(std::size_t i) const;
+  // Arc length from the start to pose i, as the sum of the segments' fractions (within
+  // rounding of the exact one).
+  double arc(std::size_t i) const;
+
+ private:
+  struct Piece {
+    std::size_t seg = 0, first = 0, n = 0;  // poses first..first+n-1 are k = 1..n of n pieces
+    double start_arc = 0.0;
+  };
+  const Piece& piece_of(std::size_t i) const;
+  const DubinsPath& path_;
+  std::array<Piece, 3> pieces_{};
+  std::size_t npieces_ = 0, count_ = 1;
+};
+
 }  // namespace kerf::planner

@@ -134,8 +134,10 @@ Plan SectionPlanner::solve(const geometry::Outline& drawing) const {
   }
 
   // Disc centres in open waste: via points for the link search.
+  LegMemo legs;
   ConnectContext ctx;
   ctx.waste = &waste;
+  ctx.legs = &legs;
   ctx.rmin = config_.rmin;
   for (const LoopState& st : loops) {
     const auto& smp = st.sections.samples;

@@ -176,4 +176,13 @@ inline constexpr unsigned kEdgeIndexLeafSize = 4;
 // WasteMap.PolylineAlongTheBoundaryAnswersAsTestingEveryChord, the byte-identical plans.
 inline constexpr int kChordsWithoutDisc = 8;
 
+// --- Link search speed (noisy blob) ---
+// Leg memo (leg_memo.hpp): 2^this many pairs of poses whose waste-free word the link search
+// has looked for. A failed link is tried again from the same blade pose within a few hundred
+// leg searches (the bench's noisy blob: every repeat within 374), so 8192 slots keep them.
+// Speed only: a stored answer is the one a fresh search gives.
+// Pinned by: Connect.LegMemoAnswersAsSearchingAfresh, the byte-identical plans of
+// docs/performance.md (bench drawings, samples).
+inline constexpr int kLegMemoBits = 13;
+
 }  // namespace kerf::planner::tuning

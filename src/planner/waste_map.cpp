@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/invariant.hpp"
 #include "planner/depth_grid.hpp"
 #include "planner/edge_index.hpp"
 #include "planner/tuning.hpp"
@@ -123,6 +124,10 @@ WasteMap::SegmentTest WasteMap::test_segment(Point a, Point b, bool an_end_in_wa
 // The same answer as testing every chord; far fewer queries on paths through open waste
 // (docs/performance.md). kClearanceShrink keeps the disc inside the query's rounding.
 constexpr double kClearanceShrink = 1.0 - 1e-9;
+// A pose skipped by its arc length (a chord is never longer than its arc) keeps this far,
+// relative to its coordinates and the disc, inside the disc: far beyond the rounding of the
+// poses and arc lengths, so the exact distance test would hold it too.
+constexpr double kSkipMargin = 1e-9;
 
 namespace {
 
@@ -151,10 +156,14 @@ class ChordRun {
         from_in_waste_ = d < 0;
         radius_known_ = true;
       }
-      if (radius_known_ && radius_ > 0 && geometry::distance(from_, p) < radius_) {
-        last_ = p;
-        absorbed_ = true;
-        return true;
+      if (radius_known_ && radius_ > 0) {
+        const double r = geometry::distance(from_, p);
+        if (r < radius_) {
+          last_ = p;
+          absorbed_ = true;
+          reach_ = r;
+          return true;
+        }
       }
       if (!absorbed_) break;
       start_at(last_, true);  // the chords up to last_ lie in the disc: go on from there
@@ -165,6 +174,19 @@ class ChordRun {
     if (radius_known_) useful_disc_ = false;  // it did not hold this chord
     start_at(p, from_in_waste_ && t.met_no_edge);
     return true;
+  }
+  // How much farther than the last point added a point may lie (along any path from it)
+  // and surely be in the disc that holds that point, so that add() would only absorb it;
+  // not above zero when no disc holds the last point.
+  double slack() const {
+    if (!(radius_known_ && absorbed_ && radius_ > 0)) return 0.0;
+    return radius_ - reach_ - kSkipMargin * (1.0 + std::abs(from_.x) + std::abs(from_.y) + radius_);
+  }
+  // add(p) for a point within slack() of the last one along the path: absorbed.
+  void absorb(Point p) {
+    reach_ = geometry::distance(from_, p);
+    KERF_ASSERT(reach_ < radius_, "a point skipped by its arc length lies in the disc");
+    last_ = p;
   }
 
  private:
@@ -187,6 +209,7 @@ class ChordRun {
   int without_disc_ = 0;        // chords tested since the last disc
   Point from_{}, last_{};
   double radius_ = 0.0;
+  double reach_ = 0.0;  // |last_ - from_| when absorbed_
 };
 
 // Indices 0..n-1 middle first, then the middles of each half, and so on.
@@ -205,6 +228,44 @@ std::vector<size_t> middle_out(size_t n) {
   return order;
 }
 
+// The fine test of path_in_waste: add() for every pose, but the poses that the disc holding
+// the last one surely holds by their arc length (a chord is never longer than its arc) are
+// skipped without being made, and the last of them is absorbed: the same chords tested.
+bool chords_in_waste(const PathSamples& ps, ChordRun& run) {
+  for (size_t i = 0; i < ps.size();) {
+    if (const double slack = run.slack(); i > 0 && slack > 0) {
+      const double base = ps.arc(i - 1);
+      size_t j = i;
+      while (j < ps.size() && ps.arc(j) - base < slack) ++j;
+      if (j > i) {
+        run.absorb(ps.pose(j - 1).p);
+        i = j;
+        continue;
+      }
+    }
+    if (!run.add(ps.pose(i).p)) return false;
+    ++i;
+  }
+  return true;
+}
+
+// Probes for probes_in_waste: the given poses, or a path's samples made as they are asked
+// for, with their arc lengths (then a probe a disc surely holds is never made).
+struct PoseProbes {
+  static constexpr bool kHasArc = false;
+  const std::vector<geometry::Pose>& poses;
+  size_t size() const { return poses.size(); }
+  Point point(size_t k) const { return poses[k].p; }
+  double arc(size_t) const { return 0.0; }
+};
+struct PathProbes {
+  static constexpr bool kHasArc = true;
+  const PathSamples& samples;
+  size_t size() const { return samples.size(); }
+  Point point(size_t k) const { return samples.pose(k).p; }
+  double arc(size_t k) const { return samples.arc(k); }
+};
+
 }  // namespace
 
 bool WasteMap::polyline_in_waste(const std::vector<Point>& pts) const {
@@ -214,23 +275,41 @@ bool WasteMap::polyline_in_waste(const std::vector<Point>& pts) const {
   return true;
 }
 
+bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const {
+  return probes_in_waste(PoseProbes{probes});
+}
+
 // Whether every point is at most tol into material: the answer does not depend on the
 // order, so the middle goes first (a candidate that enters material mostly does so away
 // from its ends, where it leaves and joins the curve), and a point inside the clearance
 // disc of a point already found in waste is in waste without a query.
-bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const {
+// A probe whose arc length lies within a disc's radius of the disc's centre's (both on one
+// path) lies in the disc, and is skipped as the exact test would skip it.
+template <class Probes>
+bool WasteMap::probes_in_waste(const Probes& probes) const {
   struct Disc {
     Point c;
     double r;
+    double s;     // arc length of c along the path (PathProbes)
+    double sure;  // r less the skip margin
   };
   std::vector<Disc> discs;
+  auto add_disc = [&](Point c, double r, double s) {
+    discs.push_back({c, r, s, r - kSkipMargin * (1.0 + std::abs(c.x) + std::abs(c.y) + r)});
+  };
   for (size_t k : middle_out(probes.size())) {
-    const Point q = probes[k].p;
+    double s = 0.0;
+    if constexpr (Probes::kHasArc) {
+      s = probes.arc(k);
+      if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return std::abs(s - d.s) < d.sure; }))
+        continue;
+    }
+    const Point q = probes.point(k);
     if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return geometry::distance(d.c, q) < d.r; }))
       continue;
     if (const double* known = memo_->find(q)) {  // probed before (a path's ends): no cell to fill
       if (*known > tol_) return false;
-      if (*known < 0) discs.push_back({q, -*known * kClearanceShrink});
+      if (*known < 0) add_disc(q, -*known * kClearanceShrink, s);
       continue;
     }
     // Depth is 1-Lipschitz: a cell of the grid often decides the probe without a query.
@@ -238,23 +317,24 @@ bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const 
         grid_->bound(q, tol_ - kBoundMargin, tol_ + kBoundMargin, [this](Point c) { return depth(c); });
     if (b.lo > tol_ + kBoundMargin) return false;
     if (b.hi < tol_ - kBoundMargin) {
-      if (b.hi < 0) discs.push_back({q, -b.hi * kClearanceShrink});
+      if (b.hi < 0) add_disc(q, -b.hi * kClearanceShrink, s);
       continue;
     }
     const double d = depth(q);
     if (d > tol_) return false;
-    if (d < 0) discs.push_back({q, -d * kClearanceShrink});
+    if (d < 0) add_disc(q, -d * kClearanceShrink, s);
   }
   return true;
 }
 
 bool WasteMap::path_in_waste(const DubinsPath& path) const {
   // Most candidates that fail go deep into material: a few dozen point probes reject them
-  // before the fine test, whose chords stay within tol/2 of the arcs.
+  // before the fine test, whose chords stay within tol/2 of the arcs. Both make only the
+  // poses their discs do not surely hold.
   const double coarse_step = std::max(path.length / 32.0, 1.0);
-  if (!points_in_waste(sample(path, coarse_step))) return false;
+  if (!probes_in_waste(PathProbes{PathSamples(path, coarse_step, INFINITY)})) return false;
   ChordRun run(*this);
-  return visit_samples(path, 50.0, 0.5 * tol_, [&run](const geometry::Pose& p) { return run.add(p.p); });
+  return chords_in_waste(PathSamples(path, 50.0, 0.5 * tol_), run);
 }
 
 }  // namespace kerf::planner

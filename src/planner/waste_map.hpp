@@ -52,6 +52,8 @@ class WasteMap {
 
  private:
   bool beyond_tol(geometry::Point q) const { return deeper_than(q, tol_); }
+  template <class Probes>
+  bool probes_in_waste(const Probes& probes) const;
   double exact_depth(geometry::Point q) const;
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop

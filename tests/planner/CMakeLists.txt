@@ -33,3 +33,6 @@ kerf_test(kerf_cardioid_test SOURCES cardioid_test.cpp DEPS kerf_planner kerf_ti
 
 # A noisy blob whose first chain's start leads nowhere: the loop is still cut.
 kerf_test(kerf_noisy_start_test SOURCES noisy_start_test.cpp DEPS kerf_planner kerf_timing kerf_check)
+
+# The link search with its leg memo answers as without it.
+kerf_test(kerf_connect_test SOURCES connect_test.cpp DEPS kerf_planner)

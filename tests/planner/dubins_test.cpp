@@ -363,6 +363,24 @@ TEST(Dubins, VisitSamplesIsSampleOneAtATime) {
   }
 }
 
+TEST(Dubins, PathSamplesAreSampleByIndex) {
+  for (const Query& q : random_queries(200, 13))
+    for (const double tol : {0.01 * q.rho, static_cast<double>(INFINITY)}) {
+      const DubinsPath p = shortest_dubins(q.from, q.to, q.rho);
+      const std::vector<Pose> all = sample(p, 0.3 * q.rho, tol);
+      const PathSamples lazy(p, 0.3 * q.rho, tol);
+      ASSERT_EQ(lazy.size(), all.size());
+      double arc = 0.0;
+      for (std::size_t k = 0; k < all.size(); ++k) {
+        ASSERT_EQ(lazy.pose(k).p, all[k].p);  // the same doubles, whichever order they are made in
+        ASSERT_EQ(lazy.pose(k).theta, all[k].theta);
+        if (k > 0) arc += std::hypot(all[k].p.x - all[k - 1].p.x, all[k].p.y - all[k - 1].p.y);
+        ASSERT_LE(arc, lazy.arc(k) + 1e-9 * (1.0 + p.length));  // chords are no longer than arcs
+      }
+      ASSERT_NEAR(lazy.arc(all.size() - 1), p.length, 1e-9 * (1.0 + p.length));
+    }
+}
+
 TEST(Dubins, RigidMotionAndScaleInvariance) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

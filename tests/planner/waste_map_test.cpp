@@ -70,6 +70,23 @@ TEST(WasteMap, PathTestAnswersAsTestingEveryChord) {
   EXPECT_LT(in, 380u);
 }
 
+// Whole paths across the plate: long stretches in open waste, whose poses the clearance
+// discs skip by arc length without making them. The same answer as every chord.
+TEST(WasteMap, LongPathTestAnswersAsTestingEveryChord) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  size_t in = 0;
+  for (const planner::DubinsPath& p : random_paths(300, 9)) {
+    bool plain = true;
+    for (const Pose& x : planner::sample(p, std::max(p.length / 32.0, 1.0))) plain = plain && waste.depth(x.p) <= waste.tolerance();
+    const std::vector<Pose> fine = planner::sample(p, 50.0, 0.5 * waste.tolerance());
+    for (size_t k = 1; k < fine.size() && plain; ++k) plain = waste.segment_in_waste(fine[k - 1].p, fine[k].p);
+    ASSERT_EQ(waste.path_in_waste(p), plain);
+    in += plain ? 1 : 0;
+  }
+  EXPECT_GT(in, 10u);  // both answers occur
+  EXPECT_LT(in, 290u);
+}
+
 TEST(WasteMap, GridBoundsHoldTheExactDepth) {
   const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
   planner::DepthGrid grid, finest;
