@@ -143,8 +143,10 @@ size_t line_end(const std::string& text, size_t from) {
 
 // Hands dxflib the groups pass 1 checked, from the bytes in memory, one group per
 // readDxfGroups (which sets the group its handlers read): DL_Dxf::in(file) would read the file
-// again through fgets. The code is what dxflib's strtol makes of the line (0 for a line that
-// begins with a byte order mark). Stops after 0/EOF, as pass 1 does; what follows is blank.
+// again through fgets. A UTF-8 byte order mark before the first group is passed over, as
+// pass 1 does: dxflib's strtol reads "\xEF\xBB\xBF999" as group 0, so a file that opens with
+// a comment disagreed with the structure check. Stops after 0/EOF, as pass 1 does; what
+// follows is blank.
 void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collector& collector) {
   // DL_Dxf::in sets the start state (firstCall, no current entity); an empty stream gives it no group.
   std::istringstream none;
@@ -153,7 +155,7 @@ void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collect
   std::istream in(&buf);
   Section section = Section::None;
   bool name_next = false;
-  size_t pos = 0, line = 1;
+  size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, line = 1;
   while (pos < text.size()) {
     const size_t code_end = line_end(text, pos);
     if (code_end == text.size()) break;
@@ -181,15 +183,22 @@ void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collect
 }
 
 // dxflib reads numbers with the global C++ locale, which DL_Dxf::in(file) sets to "C" for the
-// read; so does this, and puts the caller's back even when dxflib throws.
+// read; so does this, and puts the caller's back even when dxflib throws. Only when it is not
+// "C" already (kerf never changes it): `kerf plan -j 2` reads two drawings at once, and two
+// readers swapping the process's one global locale would race.
 class ClassicLocale {
  public:
-  ClassicLocale() : old_(std::locale::global(std::locale::classic())) {}
-  ~ClassicLocale() { std::locale::global(old_); }
+  ClassicLocale() : swapped_(std::locale() != std::locale::classic()) {
+    if (swapped_) old_ = std::locale::global(std::locale::classic());
+  }
+  ~ClassicLocale() {
+    if (swapped_) std::locale::global(old_);
+  }
   ClassicLocale(const ClassicLocale&) = delete;
   ClassicLocale& operator=(const ClassicLocale&) = delete;
 
  private:
+  bool swapped_;
   std::locale old_;
 };
 

@@ -34,7 +34,7 @@ class Scanner {
     if (text_.rfind("AutoCAD Binary DXF", 0) == 0)
       throw InputError(file_, "", "binary DXF is not supported: save the drawing as ASCII DXF");
     if (text_.empty()) throw InputError(file_, "", "the file is empty");
-    // A UTF-8 byte order mark is harmless before "0"; dxflib reads it as group 0.
+    // A UTF-8 byte order mark before the first group is passed over (pass 2 does too).
     if (text_.rfind("\xEF\xBB\xBF", 0) == 0) pos_ = 3;
     const auto lines = static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n'));
     scan_.records.reserve(std::min(lines / kLinesPerRecordGuess + 1, kMaxRecords));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <locale>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -478,6 +479,39 @@ TEST(DxfEntities, CrLfLineEndingsAndComments) {
   const Drawing d = read_dxf(dir.write("crlf.dxf", crlf), {});
   ASSERT_EQ(d.outline.loops.size(), 1u);
   EXPECT_NEAR(area(d.outline.loops[0]), 10000, 1e-9);
+}
+
+// A byte order mark before the first group, then a comment (as some exporters write it).
+TEST(DxfEntities, AByteOrderMarkBeforeAComment) {
+  TempDir dir;
+  for (const std::string& head : {std::string(), std::string("999\nmade by a CAD program\n")}) {
+    const Drawing d = read_dxf(dir.write("bom.dxf", "\xEF\xBB\xBF" + head + Dxf().square(0, 0, 100).text()), {});
+    ASSERT_EQ(d.outline.loops.size(), 1u) << head;
+    EXPECT_NEAR(area(d.outline.loops[0]), 10000, 1e-9) << head;
+  }
+}
+
+// A program that sets a global locale with a decimal comma: dxflib reads numbers through it,
+// so the reader reads in "C" and puts the program's locale back.
+TEST(DxfEntities, AGlobalLocaleWithADecimalCommaChangesNoNumber) {
+  struct Comma : std::numpunct<char> {
+    char do_decimal_point() const override { return ','; }
+  };
+  TempDir dir;
+  const std::string path = dir.write("square.dxf", Dxf().square(0, 0, 100.5).text());
+  const std::locale comma(std::locale::classic(), new Comma);
+  const std::locale before = std::locale::global(comma);
+  double a = 0;
+  try {
+    a = area(read_dxf(path, {}).outline.loops.at(0));
+  } catch (...) {
+    std::locale::global(before);
+    throw;
+  }
+  const bool kept = std::locale() == comma;
+  std::locale::global(before);
+  EXPECT_NEAR(a, 100.5 * 100.5, 1e-9);
+  EXPECT_TRUE(kept) << "the program's locale was not put back";
 }
 
 // ---------------------------------------------------------------------------------
