@@ -100,21 +100,20 @@ class InkGrid {
 // Of candidate centres (in order of preference), the one whose w x h box hides least ink.
 Point best_spot(const InkGrid& grid, const std::vector<Point>& candidates, double w, double h);
 
-// Points closer than `gap` on the page share one mark.
+// Points closer than `gap` on the page share one mark: each point joins the first group
+// (in the order the groups began) whose first point lies within `gap` of it, or begins one.
+// Returns the groups as indices into `points`, skipping points without a position.
+std::vector<std::vector<size_t>> cluster_points(const std::vector<std::optional<Point>>& points, double gap);
+
 template <typename T, typename Pos>
 std::vector<std::vector<const T*>> cluster(const std::vector<T>& items, Pos pos, double gap) {
+  std::vector<std::optional<Point>> points;
+  points.reserve(items.size());
+  for (const T& it : items) points.push_back(pos(it));
   std::vector<std::vector<const T*>> groups;
-  std::vector<Point> centre;
-  for (const T& it : items) {
-    const std::optional<Point> p = pos(it);
-    if (!p) continue;
-    size_t k = 0;
-    while (k < groups.size() && geometry::distance(centre[k], *p) > gap) ++k;
-    if (k == groups.size()) {
-      groups.emplace_back();
-      centre.push_back(*p);
-    }
-    groups[k].push_back(&it);
+  for (const auto& members : cluster_points(points, gap)) {
+    groups.emplace_back();
+    for (size_t i : members) groups.back().push_back(&items[i]);
   }
   return groups;
 }

@@ -2,6 +2,7 @@
 // unreachable stretches and relief cuts, each where it hides least ink.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "exporters/report_map.hpp"
@@ -185,6 +186,10 @@ void MapPainter::unreachable_labels() {
     std::vector<size_t> members;  // indices into in_.unreachable
   };
   std::vector<Group> groups;
+  // Each loop's groups, in the order they began: a stretch only joins a group of its loop,
+  // so the first of these that is near is the first of all groups (the sheet's 600 stretches
+  // tried every group on each of its 400 pages).
+  std::map<int, std::vector<size_t>> of_loop;
   for (size_t i = 0; i < in_.unreachable.size(); ++i) {
     const auto& u = in_.unreachable[i];
     // The page box of the stretch's points: the map is a scale and a shift (y flipped), so
@@ -197,9 +202,11 @@ void MapPainter::unreachable_labels() {
     b.add(t_(Point{mm.xmin, mm.ymin}));
     b.add(t_(Point{mm.xmax, mm.ymax}));
     bool merged = false;
-    for (auto& g : groups) {
-      if (g.loop == u.loop && b.xmin - 30.0 <= g.box.xmax && b.xmax + 30.0 >= g.box.xmin &&
-          b.ymin - 30.0 <= g.box.ymax && b.ymax + 30.0 >= g.box.ymin) {
+    std::vector<size_t>& mine = of_loop[u.loop];
+    for (size_t k : mine) {
+      Group& g = groups[k];
+      if (b.xmin - 30.0 <= g.box.xmax && b.xmax + 30.0 >= g.box.xmin && b.ymin - 30.0 <= g.box.ymax &&
+          b.ymax + 30.0 >= g.box.ymin) {
         g.box.add(b);
         g.length += u.length;
         ++g.count;
@@ -208,7 +215,10 @@ void MapPainter::unreachable_labels() {
         break;
       }
     }
-    if (!merged) groups.push_back({u.loop, b, u.length, 1, {i}});
+    if (!merged) {
+      mine.push_back(groups.size());
+      groups.push_back({u.loop, b, u.length, 1, {i}});
+    }
   }
   for (const auto& g : groups) {
     if (!visible({0.5 * (g.box.xmin + g.box.xmax), 0.5 * (g.box.ymin + g.box.ymax)})) continue;

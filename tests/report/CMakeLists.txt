@@ -32,3 +32,6 @@ kerf_test(kerf_report_cull_test SOURCES report_cull_test.cpp
 # S.plan.json, streamed, against the one nlohmann tree it used to be built as.
 kerf_test(kerf_plan_json_test SOURCES plan_json_test.cpp
   DEPS kerf_exporters kerf_planner kerf_timing kerf_formats kerf_format_profile nlohmann_json::nlohmann_json)
+
+# Marks closer than a gap share one: the cells give the groups of trying every group.
+kerf_test(kerf_report_cluster_test SOURCES report_cluster_test.cpp DEPS kerf_exporter_report PkgConfig::CAIRO)
