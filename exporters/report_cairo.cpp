@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 
 namespace kerf::exporters::detail {
 
@@ -122,12 +125,78 @@ void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double 
   cairo_stroke(cr);
 }
 
+namespace {
+
+// The part [t0, t1] of segment a-b (t from 0 at a to 1 at b) inside r, by Liang-Barsky; none
+// when the segment misses r.
+std::optional<std::pair<double, double>> clip_segment(Point a, Point b, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const Point d = b - a;
+  auto edge = [&](double p, double q) {  // the constraint p t <= q
+    if (p == 0.0) return q >= 0.0;
+    const double t = q / p;
+    if (p < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    return t0 <= t1;
+  };
+  if (edge(-d.x, a.x - r.x) && edge(d.x, r.x + r.w - a.x) && edge(-d.y, a.y - r.y) && edge(d.y, r.y + r.h - a.y))
+    return std::make_pair(t0, t1);
+  return std::nullopt;
+}
+
+// A dashed line's stretches within `keep`, each stroked on its own with the dash offset that
+// the whole line has where the stretch begins (the length before it, along the flattened
+// line): a long dashed line (a pilot lead across the sheet, 1 100 dashes) is no longer dashed
+// in full by Cairo on every part page for the few dashes that show. Where it shows, it is the
+// same line up to the rounding of the lengths (far below a pixel). Strokes are laid one
+// after the other: for an opaque line, overlaps look the same.
+void stroke_dashed_within(cairo_t* cr, const Polyline& line, const Rect& keep) {
+  const int count = cairo_get_dash_count(cr);
+  std::vector<double> pattern(static_cast<size_t>(count));
+  double offset = 0.0;
+  cairo_get_dash(cr, pattern.data(), &offset);
+  double along = 0.0;  // length of the line before line[i]
+  bool open = false;   // a stretch is traced and not yet stroked
+  auto finish = [&] {
+    if (open) cairo_stroke(cr);
+    open = false;
+  };
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Point a = line[i], b = line[i + 1];
+    const double len = geometry::distance(a, b);
+    const auto part = clip_segment(a, b, keep);
+    if (!part) {
+      finish();
+    } else {
+      const auto [t0, t1] = *part;
+      if (t0 > 0.0) finish();
+      if (!open) {
+        cairo_set_dash(cr, pattern.data(), count, offset + along + t0 * len);
+        const Point p = t0 > 0.0 ? a + (b - a) * t0 : a;
+        cairo_move_to(cr, p.x, p.y);
+        open = true;
+      }
+      const Point q = t1 < 1.0 ? a + (b - a) * t1 : b;
+      cairo_line_to(cr, q.x, q.y);
+      if (t1 < 1.0) finish();
+    }
+    along += len;
+  }
+  finish();
+  cairo_set_dash(cr, pattern.data(), count, offset);
+}
+
+}  // namespace
+
 void stroke_line_within(cairo_t* cr, const Polyline& page, const Rect& keep, Rgb c, double width, double alpha,
                         cairo_line_cap_t cap) {
-  // A dash pattern starts afresh on every sub-path, and where Cairo has the line's dashes
-  // depends on its own fixed-point lengths: dashed lines are stroked whole.
-  if (page.size() < 2 || cairo_get_dash_count(cr) > 0) return stroke_line(cr, page, c, width, alpha, cap);
+  if (page.size() < 2) return;
   const Polyline line = flatten(page);
+  if (cairo_get_dash_count(cr) > 0) {
+    if (alpha < 1.0) return stroke_line(cr, page, c, width, alpha, cap);  // overlaps would darken
+    line_style(cr, c, width, alpha, cap);
+    return stroke_dashed_within(cr, line, keep);
+  }
   bool traced = false;
   for (size_t i = 0; i + 1 < line.size();) {
     if (!segment_near(line[i], line[i + 1], keep)) {

@@ -35,10 +35,12 @@ void ringed_disc(cairo_t* cr, double cx, double cy, double r, Rgb ring);
 void stroke_line(cairo_t* cr, const Polyline& page, Rgb c, double width, double alpha = 1.0,
                  cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
 // stroke_line of only the stretches of flatten(page) that come near `keep`: a segment wholly
-// outside it is left out and the line broken there (a dashed line is stroked whole). A view
+// outside it is left out and the line broken there (a translucent dashed line is stroked
+// whole). A view
 // clipped to a rect that lies inside `keep` by more than the line's half width looks the
 // same, and Cairo writes only what shows (the sheet's part pages had 60 % of their points,
-// the text's 78 %, off the view).
+// the text's 78 %, off the view). An opaque dashed line is cut to `keep` itself, each
+// stretch stroked with the dash offset the whole line has there, so its dashes stay put.
 void stroke_line_within(cairo_t* cr, const Polyline& page, const Rect& keep, Rgb c, double width, double alpha = 1.0,
                         cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
 void dashes(cairo_t* cr, double on, double off);

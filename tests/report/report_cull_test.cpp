@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "exporters/report_cairo.hpp"
@@ -121,6 +122,59 @@ TEST(ReportCull, PartPageDrawsTheSameAsDrawingEverything) {
   const double mx = 0.5 * (all.xmin + all.xmax), my = 0.5 * (all.ymin + all.ymax);
   expect_same_view(in, box(all.xmin, all.ymin, mx, my), "lower left quarter");
   expect_same_view(in, box(mx, my, all.xmax, all.ymax), "upper right quarter");
+}
+
+// The raster of `page` dashed (on 1, off 2.5, as the pilot leads) through the clip `view`, at
+// 2 px per pt, drawn whole (stroke_line) or cut to the view grown by 24 pt.
+std::vector<unsigned char> dashed_view(const Polyline& page, const d::Rect& view, bool cut) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 400);
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, 2.0, 2.0);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_rectangle(cr, view.x, view.y, view.w, view.h);
+  cairo_clip(cr);
+  d::dashes(cr, 1.0, 2.5);
+  const d::Rect keep{view.x - 24.0, view.y - 24.0, view.w + 48.0, view.h + 48.0};
+  if (cut) d::stroke_line_within(cr, page, keep, d::kPilot, 0.9);
+  else d::stroke_line(cr, page, d::kPilot, 0.9);
+  cairo_surface_flush(surface);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  std::vector<unsigned char> out(data, data + static_cast<size_t>(cairo_image_surface_get_stride(surface)) * 400u);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return out;
+}
+
+// A dashed line is cut to the view with the dash offset it has there: the same dashes show.
+// Lines that cross the view, leave and come back, begin and end inside it, and a zigzag of
+// many segments whose lengths add up before the view.
+TEST(ReportCull, DashedLinesCutToTheViewKeepTheirDashes) {
+  const d::Rect view{50.0, 50.0, 100.0, 100.0};
+  std::vector<std::pair<std::string, Polyline>> lines{
+      {"a long lead across", {{-3000.0, 75.0}, {3000.0, 120.0}}},
+      {"a lead ending inside", {{100.0, -2000.0}, {110.0, 90.0}}},
+      {"out and back in", {{0.0, 60.0}, {400.0, 70.0}, {400.0, 130.0}, {-200.0, 140.0}}},
+      {"inside only", {{60.0, 60.0}, {140.0, 140.0}}}};
+  Polyline zigzag;
+  for (int i = 0; i <= 2000; ++i) zigzag.push_back({-1500.0 + 1.7 * i, 100.0 + (i % 2 == 0 ? 0.0 : 3.0)});
+  lines.push_back({"a zigzag", zigzag});
+  for (const auto& [what, page] : lines) {
+    const auto whole = dashed_view(page, view, false), cut = dashed_view(page, view, true);
+    size_t differ = 0, much = 0, ink = 0;
+    for (size_t i = 0; i < whole.size(); ++i) {
+      const int diff = std::abs(static_cast<int>(whole[i]) - static_cast<int>(cut[i]));
+      differ += diff > 0;
+      much += diff > kRowSamplingLevels;
+      ink += whole[i] < 255;
+    }
+    EXPECT_GT(ink, 100u) << what;  // something shows
+    EXPECT_EQ(much, 0u) << what << ": dashes moved";
+    // Cairo measures the length before the view on its fixed-point points, the cut on doubles:
+    // over the zigzag's 880 segments the dashes shift by hundredths of a pixel (91 bytes of
+    // 160 000 differ, by a few levels); a dash out of place differs in hundreds, by 255.
+    EXPECT_LE(differ, whole.size() / 1000) << what << ": too many bytes of the raster differ";
+  }
 }
 
 double distance_to_segment(Point p, Point a, Point b) {
