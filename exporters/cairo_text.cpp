@@ -6,8 +6,8 @@
 namespace kerf::exporters::typeset {
 namespace {
 
-double aligned_x(cairo_t* cr, double x, const std::string& s, Align a) {
-  const double w = text_width(cr, s);
+// Where a string w wide starts for the alignment.
+double aligned_x(double x, double w, Align a) {
   if (a == Align::Centre) return x - 0.5 * w;
   if (a == Align::Right) return x - w;
   return x;
@@ -28,15 +28,18 @@ double text_width(cairo_t* cr, const std::string& s) {
   return e.x_advance;
 }
 
+// The width is measured once (it was twice, and once more for nothing when left aligned:
+// the sheet's 190 pages of tables set 68 k cells).
 double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a) {
+  const double w = text_width(cr, s);
   colour(cr, c);
-  cairo_move_to(cr, aligned_x(cr, x, s, a), y);
+  cairo_move_to(cr, aligned_x(x, w, a), y);
   cairo_show_text(cr, s.c_str());
-  return text_width(cr, s);
+  return w;
 }
 
 void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a) {
-  x = aligned_x(cr, x, s, a);
+  if (a != Align::Left) x = aligned_x(x, text_width(cr, s), a);
   halo(cr, x, y, s);
   colour(cr, c);
   cairo_move_to(cr, x, y);

@@ -42,7 +42,9 @@ class CentreCells {
     size_t best = none;
     for (int64_t dj = -1; dj <= 1; ++dj)
       for (int64_t di = -1; di <= 1; ++di) {
-        const auto it = cells_.find(key(i + di, j + dj));
+        const uint64_t c = key(i + di, j + dj);
+        if (!maybe_taken(c)) continue;
+        const auto it = cells_.find(c);
         if (it == cells_.end()) continue;
         for (size_t k : it->second) {
           if (k >= best) break;  // indices ascend within a cell
@@ -53,7 +55,9 @@ class CentreCells {
   }
   void add(Point p, size_t k) {
     const auto [i, j] = cell_of(p);
-    cells_[key(i, j)].push_back(k);
+    const uint64_t c = key(i, j);
+    cells_[c].push_back(k);
+    bits_[bit(c) / 64] |= uint64_t{1} << (bit(c) % 64);
   }
 
  private:
@@ -66,8 +70,15 @@ class CentreCells {
   static uint64_t key(int64_t i, int64_t j) {
     return static_cast<uint64_t>(i) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(j);
   }
+  // A cell whose bit is clear holds no group: most cells round a point are empty (a part
+  // page's marks lie far apart), and the bit spares the hash lookup.
+  static constexpr size_t kBits = 4096;
+  static size_t bit(uint64_t c) { return static_cast<size_t>((c * 0xD6E8FEB86659FD93ull) >> 52); }
+  bool maybe_taken(uint64_t c) const { return (bits_[bit(c) / 64] >> (bit(c) % 64)) & 1u; }
+
   double cell_;
   std::unordered_map<uint64_t, std::vector<size_t>> cells_;
+  std::vector<uint64_t> bits_ = std::vector<uint64_t>(kBits / 64, 0);
 };
 
 }  // namespace

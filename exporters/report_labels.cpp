@@ -192,6 +192,9 @@ void MapPainter::unreachable_labels() {
   std::map<int, std::vector<size_t>> of_loop;
   for (size_t i = 0; i < in_.unreachable.size(); ++i) {
     const auto& u = in_.unreachable[i];
+    // A group's label is drawn only when its box's centre is on the view, and the box lies
+    // within its loop's stretches' box: a loop whose box misses the view has no label here.
+    if (bounds_ && misses_view(bounds_->unreachable_loop[i])) continue;
     // The page box of the stretch's points: the map is a scale and a shift (y flipped), so
     // the box's corners map to the mapped points' box, the same doubles.
     BBox mm;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace kerf::exporters::detail {
 namespace {
@@ -32,10 +33,13 @@ MapBounds map_bounds(const ReportInput& in) {
   for (const auto& l : in.loops) m.loops.push_back(box_of(l.points));
   for (const auto& c : in.closure) m.closure.push_back(box_of(c));
   for (const auto& r : in.runs) m.runs.push_back(box_of(r.points));
+  std::map<int, BBox> of_loop;
   for (const auto& u : in.unreachable) {
     m.unreachable.push_back(box_of(u.points));
     m.relief.push_back(box_of(u.relief_cut));
+    if (!m.unreachable.back().empty()) of_loop[u.loop].add(m.unreachable.back());
   }
+  for (const auto& u : in.unreachable) m.unreachable_loop.push_back(of_loop[u.loop]);
   return m;
 }
 
@@ -76,6 +80,15 @@ bool MapPainter::may_show(std::vector<BBox> MapBounds::*list, size_t i) const {
 
 bool MapPainter::near_view(const BBox& b) const {
   return !b.empty() && overlap(page_rect(b, t_), grown(view_, kCullMargin));
+}
+
+bool MapPainter::misses_view(const BBox& b) const {
+  if (b.empty()) return true;
+  // The corners' images bound every point's image: the map is a scale and a shift.
+  BBox page;
+  page.add(t_(Point{b.xmin, b.ymin}));
+  page.add(t_(Point{b.xmax, b.ymax}));
+  return page.xmax < view_.x || page.xmin > view_.x + view_.w || page.ymax < view_.y || page.ymin > view_.y + view_.h;
 }
 
 void MapPainter::line(const Polyline& page, Rgb c, double width, double alpha, cairo_line_cap_t cap) {

@@ -26,6 +26,7 @@ using LoopArc = loop_arc::ArcTable<Point>;
 struct MapBounds {
   std::vector<BBox> loops, closure, runs;  // by index into ReportInput's lists
   std::vector<BBox> unreachable, relief;   // of each unreachable stretch and its relief cut
+  std::vector<BBox> unreachable_loop;      // of all the stretches of each stretch's loop
 };
 MapBounds map_bounds(const ReportInput& in);
 
@@ -77,6 +78,8 @@ class MapPainter {
   // Whether item i of one of MapBounds' lists comes near this view (always without bounds).
   bool may_show(std::vector<BBox> MapBounds::*list, size_t i) const;
   bool near_view(const BBox& b) const;  // a drawing box within kCullMargin of the view
+  // Whether every point of drawing box b maps off the view (an empty box does too).
+  bool misses_view(const BBox& b) const;
 
   void line(const Polyline& page, Rgb c, double width, double alpha = 1.0, cairo_line_cap_t cap = CAIRO_LINE_CAP_ROUND);
   // A label whose box is w x h around centre `at`: drawn with a halo, and its box taken.
