@@ -89,6 +89,74 @@ std::optional<double> param_on(const Prim& q, Point p) {
   return std::nullopt;
 }
 
+// The primitives by a grid of their boxes: a move's first vertex is tried only against the
+// primitives whose box may hold it, in the primitives' order (trying all of them for every
+// move was most of the G-code writer: wavy at 10^5, thousands of each).
+class PrimGrid {
+ public:
+  explicit PrimGrid(const std::vector<Prim>& prims) : prims_(prims) {
+    for (const Prim& q : prims) {
+      if (!finite(q)) continue;
+      x0_ = std::min(x0_, q.xmin), y0_ = std::min(y0_, q.ymin);
+      x1_ = std::max(x1_, q.xmax), y1_ = std::max(y1_, q.ymax);
+    }
+    if (prims.empty()) return;
+    n_ = std::max<size_t>(1, static_cast<size_t>(std::ceil(std::sqrt(static_cast<double>(prims.size())))));
+    cells_.resize(n_ * n_);
+    for (size_t k = 0; k < prims.size(); ++k) {
+      const Prim& q = prims[k];
+      if (!finite(q)) {
+        wide_.push_back(k);
+        continue;
+      }
+      const size_t i0 = cell(q.xmin, x0_, x1_), i1 = cell(q.xmax, x0_, x1_);
+      const size_t j0 = cell(q.ymin, y0_, y1_), j1 = cell(q.ymax, y0_, y1_);
+      if ((i1 - i0 + 1) * (j1 - j0 + 1) > kWideCells) {
+        wide_.push_back(k);
+        continue;
+      }
+      for (size_t j = j0; j <= j1; ++j)
+        for (size_t i = i0; i <= i1; ++i) cells_[j * n_ + i].push_back(k);
+    }
+  }
+
+  // Calls f on every primitive whose box holds p (and a few more), in order, until f says yes.
+  template <typename F>
+  bool any(Point p, F f) const {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {  // no box excludes it: try every one
+      for (const Prim& q : prims_)
+        if (f(q)) return true;
+      return false;
+    }
+    static const std::vector<size_t> kNone;
+    const bool in = !cells_.empty() && p.x >= x0_ && p.x <= x1_ && p.y >= y0_ && p.y <= y1_;
+    const std::vector<size_t>& mine = in ? cells_[cell(p.y, y0_, y1_) * n_ + cell(p.x, x0_, x1_)] : kNone;
+    size_t a = 0, b = 0;  // merge the cell's list with the wide ones, both ascending
+    while (a < mine.size() || b < wide_.size()) {
+      const bool take_a = b == wide_.size() || (a < mine.size() && mine[a] < wide_[b]);
+      if (f(prims_[take_a ? mine[a++] : wide_[b++]])) return true;
+    }
+    return false;
+  }
+
+ private:
+  static constexpr size_t kWideCells = 64;  // a box over more cells is tried for every point
+  static bool finite(const Prim& q) {
+    return std::isfinite(q.xmin) && std::isfinite(q.ymin) && std::isfinite(q.xmax) && std::isfinite(q.ymax);
+  }
+  // Monotone in v, so a box's first and last cells enclose the cell of every point it holds.
+  size_t cell(double v, double lo, double hi) const {
+    const double f = hi > lo ? (v - lo) / (hi - lo) * static_cast<double>(n_) : 0.0;
+    return static_cast<size_t>(std::clamp(std::floor(f), 0.0, static_cast<double>(n_ - 1)));
+  }
+
+  const std::vector<Prim>& prims_;
+  double x0_ = 1e300, y0_ = 1e300, x1_ = -1e300, y1_ = -1e300;
+  size_t n_ = 0;
+  std::vector<std::vector<size_t>> cells_;
+  std::vector<size_t> wide_;
+};
+
 struct Move {
   bool arc = false;
   size_t v0 = 0, v1 = 0;  // vertex indices
@@ -101,7 +169,7 @@ struct Move {
 class Fitter {
  public:
   Fitter(const std::vector<Vertex>& v, const std::vector<Prim>& prims, double tol)
-      : v_(v), prims_(prims), tol_(tol) {}
+      : v_(v), grid_(prims), tol_(tol) {}
 
   // Moves covering vertices first..last (one run) in order, each ending at the next stop
   // at the latest.
@@ -132,32 +200,32 @@ class Fitter {
 
   // The longest stretch from i lying on one exact line or arc, travelled one way.
   bool exact(size_t i, size_t last, Move& m) const {
-    for (const Prim& q : prims_) {
-      const auto u0 = param_on(q, p(i));
-      if (!u0) continue;
-      const auto u1 = param_on(q, p(i + 1));
-      if (!u1 || *u1 == *u0 || !consistent(q, *u0, *u1, i)) continue;
-      const double sigma = *u1 > *u0 ? 1.0 : -1.0;
-      size_t j = i + 1;
-      double uj = *u1;
-      while (j < last) {
-        const auto un = param_on(q, p(j + 1));
-        if (!un || (*un - uj) * sigma <= 0 || !consistent(q, uj, *un, j)) break;
-        uj = *un;
-        ++j;
-      }
-      m.v0 = i;
-      m.v1 = j;
-      m.arc = q.arc;
-      m.len = std::abs(uj - *u0);
-      if (q.arc) {
-        m.c = q.c;
-        m.sweep = m.len / q.r;
-        m.ccw = (q.sweep > 0) == (sigma > 0);
-      }
-      return true;
+    return grid_.any(p(i), [&](const Prim& q) { return exact_on(q, i, last, m); });
+  }
+  bool exact_on(const Prim& q, size_t i, size_t last, Move& m) const {
+    const auto u0 = param_on(q, p(i));
+    if (!u0) return false;
+    const auto u1 = param_on(q, p(i + 1));
+    if (!u1 || *u1 == *u0 || !consistent(q, *u0, *u1, i)) return false;
+    const double sigma = *u1 > *u0 ? 1.0 : -1.0;
+    size_t j = i + 1;
+    double uj = *u1;
+    while (j < last) {
+      const auto un = param_on(q, p(j + 1));
+      if (!un || (*un - uj) * sigma <= 0 || !consistent(q, uj, *un, j)) break;
+      uj = *un;
+      ++j;
     }
-    return false;
+    m.v0 = i;
+    m.v1 = j;
+    m.arc = q.arc;
+    m.len = std::abs(uj - *u0);
+    if (q.arc) {
+      m.c = q.c;
+      m.sweep = m.len / q.r;
+      m.ccw = (q.sweep > 0) == (sigma > 0);
+    }
+    return true;
   }
 
   // The chord between vertices k and k+1 spans the primitive between u0 and u1 (not the
@@ -278,7 +346,7 @@ class Fitter {
   }
 
   const std::vector<Vertex>& v_;
-  const std::vector<Prim>& prims_;
+  PrimGrid grid_;
   double tol_;
 };
 
