@@ -184,5 +184,12 @@ inline constexpr int kChordsWithoutDisc = 8;
 // Pinned by: Connect.LegMemoAnswersAsSearchingAfresh, the byte-identical plans of
 // docs/performance.md (bench drawings, samples).
 inline constexpr int kLegMemoBits = 13;
+// Chord runs (waste_map.cpp): the clearance disc at a chord's start comes from the depth
+// grid when a cell's bound shows a disc this many times the chord's length (so that it holds
+// a few chords); else from the exact depth. Speed only: every disc is waste, and a chord in
+// one passes the segment test, whatever its radius.
+// Pinned by: WasteMap.PathTestAnswersAsTestingEveryChord,
+// WasteMap.LongPathTestAnswersAsTestingEveryChord, the byte-identical plans.
+inline constexpr double kDiscChords = 1.0;
 
 }  // namespace kerf::planner::tuning

@@ -80,6 +80,15 @@ WasteMap::DepthBounds WasteMap::depth_bounds(Point q, double level) const {
   return {d, d};
 }
 
+double WasteMap::depth_at_most(Point q, double below) const {
+  if (tree_->empty()) return -INFINITY;
+  if (const double* d = memo_->find(q)) return *d;
+  const DepthGrid::Bound b =
+      grid_->bound(q, below - kBoundMargin, INFINITY, [this](Point c) { return depth(c); });
+  if (b.hi < below - kBoundMargin) return b.hi + kBoundMargin;
+  return depth(q);
+}
+
 bool WasteMap::segment_in_waste(Point a, Point b, bool an_end_in_waste) const {
   return test_segment(a, b, an_end_in_waste).in_waste;
 }
@@ -131,6 +140,13 @@ constexpr double kSkipMargin = 1e-9;
 
 namespace {
 
+// |a - b| without hypot's care for overflow (coordinates are mm): within an ulp or two of
+// geometry::distance, far inside the discs' kClearanceShrink, so every disc stays waste.
+double plain_distance(Point a, Point b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
 // polyline_in_waste fed one point at a time, so a path sampled as it goes is never sampled
 // past the chord that leaves the waste. The answer is whether every chord passes
 // segment_in_waste: a chord inside the clearance disc of a point in waste passes it without
@@ -151,13 +167,15 @@ class ChordRun {
     }
     for (;;) {
       if (!radius_known_ && want_disc()) {
-        const double d = waste_.depth(from_);
+        // A grid cell's bound, when it holds a few chords, is disc enough: no nearest-edge
+        // query for the points that paths through open waste pass one after another.
+        const double d = waste_.depth_at_most(from_, -tuning::kDiscChords * plain_distance(from_, p));
         radius_ = -d * kClearanceShrink;
         from_in_waste_ = d < 0;
         radius_known_ = true;
       }
       if (radius_known_ && radius_ > 0) {
-        const double r = geometry::distance(from_, p);
+        const double r = plain_distance(from_, p);
         if (r < radius_) {
           last_ = p;
           absorbed_ = true;
@@ -184,7 +202,7 @@ class ChordRun {
   }
   // add(p) for a point within slack() of the last one along the path: absorbed.
   void absorb(Point p) {
-    reach_ = geometry::distance(from_, p);
+    reach_ = plain_distance(from_, p);
     KERF_ASSERT(reach_ < radius_, "a point skipped by its arc length lies in the disc");
     last_ = p;
   }
@@ -285,6 +303,8 @@ bool WasteMap::points_in_waste(const std::vector<geometry::Pose>& probes) const 
 // disc of a point already found in waste is in waste without a query.
 // A probe whose arc length lies within a disc's radius of the disc's centre's (both on one
 // path) lies in the disc, and is skipped as the exact test would skip it.
+constexpr size_t kCachedOrders = 256;
+
 template <class Probes>
 bool WasteMap::probes_in_waste(const Probes& probes) const {
   struct Disc {
@@ -297,7 +317,13 @@ bool WasteMap::probes_in_waste(const Probes& probes) const {
   auto add_disc = [&](Point c, double r, double s) {
     discs.push_back({c, r, s, r - kSkipMargin * (1.0 + std::abs(c.x) + std::abs(c.y) + r)});
   };
-  for (size_t k : middle_out(probes.size())) {
+  // A path's probes number a few dozen: their orders are made once.
+  const size_t n = probes.size();
+  std::vector<size_t> own;
+  if (n < kCachedOrders && middle_out_.size() <= n) middle_out_.resize(n + 1);
+  std::vector<size_t>& order = n < kCachedOrders ? middle_out_[n] : own;
+  if (order.size() != n) order = middle_out(n);
+  for (size_t k : order) {
     double s = 0.0;
     if constexpr (Probes::kHasArc) {
       s = probes.arc(k);
@@ -305,7 +331,7 @@ bool WasteMap::probes_in_waste(const Probes& probes) const {
         continue;
     }
     const Point q = probes.point(k);
-    if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return geometry::distance(d.c, q) < d.r; }))
+    if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return plain_distance(d.c, q) < d.r; }))
       continue;
     if (const double* known = memo_->find(q)) {  // probed before (a path's ends): no cell to fill
       if (*known > tol_) return false;

@@ -35,6 +35,9 @@ class WasteMap {
   };
   DepthBounds depth_bounds(geometry::Point q, double level) const;
   bool deeper_than(geometry::Point q, double level) const { return depth_bounds(q, level).lo > level; }
+  // An upper bound on depth(q): from the grid when a cell shows it below `below`, else the
+  // exact depth (or a stored one).
+  double depth_at_most(geometry::Point q, double below) const;
   // True when the segment never goes deeper than tol into material. `an_end_in_waste`: the
   // caller knows the depth at a or at b is below zero, so a segment that meets no edge lies
   // wholly on the waste side and needs no depth probe.
@@ -63,6 +66,7 @@ class WasteMap {
   std::unique_ptr<DepthMemo> memo_;
   std::vector<Edge> edges_;
   double tol_;
+  mutable std::vector<std::vector<size_t>> middle_out_;  // probe orders by count, made once
 };
 
 }  // namespace kerf::planner
