@@ -448,22 +448,37 @@ Pose pose_at(const DubinsPath& path, double s) {
   return pose_at(path.segments[2], s);
 }
 
-bool visit_samples(const DubinsPath& path, double max_step, double chord_tolerance,
-                   const std::function<bool(const Pose&)>& visit) {
+namespace {
+
+void check_sample_steps(double max_step, double chord_tolerance) {
   if (!(max_step > 0.0)) throw std::invalid_argument("dubins sample: max_step must be > 0");
   if (!(chord_tolerance > 0.0))
     throw std::invalid_argument("dubins sample: chord_tolerance must be > 0");
+}
+
+// How many equal pieces a segment is sampled in: none longer than max_step, and on an arc
+// none whose chord strays more than chord_tolerance from it. Shared by visit_samples and
+// PathSamples, which must make the same poses.
+std::size_t sample_pieces(const DubinsSegment& seg, double max_step, double chord_tolerance) {
+  double step = max_step;
+  if (seg.kind != SegmentKind::Straight && chord_tolerance < 2.0 * seg.radius) {
+    // A chord over angle a deviates from its arc by r (1 - cos(a/2)).
+    const double a = 2.0 * std::acos(1.0 - chord_tolerance / seg.radius);
+    step = std::min(step, a * seg.radius);
+  }
+  const double pieces = std::ceil(seg.length / step);
+  return pieces < 1.0 ? 1 : static_cast<std::size_t>(pieces);
+}
+
+}  // namespace
+
+bool visit_samples(const DubinsPath& path, double max_step, double chord_tolerance,
+                   const std::function<bool(const Pose&)>& visit) {
+  check_sample_steps(max_step, chord_tolerance);
   if (!visit(path.start)) return false;
   for (const DubinsSegment& seg : path.segments) {
     if (!(seg.length > 0.0)) continue;
-    double step = max_step;
-    if (seg.kind != SegmentKind::Straight && chord_tolerance < 2.0 * seg.radius) {
-      // A chord over angle a deviates from its arc by r (1 - cos(a/2)).
-      const double a = 2.0 * std::acos(1.0 - chord_tolerance / seg.radius);
-      step = std::min(step, a * seg.radius);
-    }
-    const double pieces = std::ceil(seg.length / step);
-    const std::size_t n = pieces < 1.0 ? 1 : static_cast<std::size_t>(pieces);
+    const std::size_t n = sample_pieces(seg, max_step, chord_tolerance);
     for (std::size_t k = 1; k < n; ++k)
       if (!visit(pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(n))))) return false;
     if (!visit(seg.end)) return false;
@@ -472,21 +487,12 @@ bool visit_samples(const DubinsPath& path, double max_step, double chord_toleran
 }
 
 PathSamples::PathSamples(const DubinsPath& path, double max_step, double chord_tolerance) : path_(path) {
-  if (!(max_step > 0.0)) throw std::invalid_argument("dubins sample: max_step must be > 0");
-  if (!(chord_tolerance > 0.0))
-    throw std::invalid_argument("dubins sample: chord_tolerance must be > 0");
+  check_sample_steps(max_step, chord_tolerance);
   double arc = 0.0;
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const DubinsSegment& seg = path.segments[si];
     if (!(seg.length > 0.0)) continue;
-    // The pieces of visit_samples, by the same arithmetic.
-    double step = max_step;
-    if (seg.kind != SegmentKind::Straight && chord_tolerance < 2.0 * seg.radius) {
-      const double a = 2.0 * std::acos(1.0 - chord_tolerance / seg.radius);
-      step = std::min(step, a * seg.radius);
-    }
-    const double pieces = std::ceil(seg.length / step);
-    const std::size_t n = pieces < 1.0 ? 1 : static_cast<std::size_t>(pieces);
+    const std::size_t n = sample_pieces(seg, max_step, chord_tolerance);
     pieces_[npieces_++] = Piece{si, count_, n, arc};
     count_ += n;
     arc += seg.length;

@@ -10,18 +10,13 @@
 #include "planner/connect.hpp"
 #include "planner/leg_memo.hpp"
 #include "planner/waste_map.hpp"
+#include "tests/planner/slotted_plate.hpp"
 
 using namespace kerf;
+using kerf::test::slotted_plate_with_hole;
 using geometry::Pose;
 
 namespace {
-
-// A 600 x 600 plate with a 60 mm slot 300 mm deep and a 100 mm square hole.
-geometry::Outline slotted_plate_with_hole() {
-  const geometry::Polyline plate{{0, 0}, {270, 0}, {270, 300}, {330, 300}, {330, 0}, {600, 0}, {600, 600}, {0, 600}};
-  const geometry::Polyline hole{{400, 400}, {500, 400}, {500, 500}, {400, 500}};
-  return geometry::build_outline({{plate, "plate"}, {hole, "hole"}}, {});
-}
 
 void expect_same(const planner::Connection& a, const planner::Connection& b) {
   ASSERT_EQ(a.ok, b.ok);

@@ -11,19 +11,14 @@
 #include "geometry/outline.hpp"
 #include "planner/depth_grid.hpp"
 #include "planner/waste_map.hpp"
+#include "tests/planner/slotted_plate.hpp"
 
 using namespace kerf;
+using kerf::test::slotted_plate_with_hole;
 using geometry::Point;
 using geometry::Pose;
 
 namespace {
-
-// A 600 x 600 plate with a 60 mm slot 300 mm deep and a 100 mm square hole.
-geometry::Outline slotted_plate_with_hole() {
-  const geometry::Polyline plate{{0, 0}, {270, 0}, {270, 300}, {330, 300}, {330, 0}, {600, 0}, {600, 600}, {0, 600}};
-  const geometry::Polyline hole{{400, 400}, {500, 400}, {500, 500}, {400, 500}};
-  return geometry::build_outline({{plate, "plate"}, {hole, "hole"}}, {});
-}
 
 // Random Dubins paths around and across the plate, with Rmin between 20 and 150 mm.
 std::vector<planner::DubinsPath> random_paths(size_t n, unsigned seed) {
@@ -34,6 +29,17 @@ std::vector<planner::DubinsPath> random_paths(size_t n, unsigned seed) {
   for (size_t i = 0; i < n; ++i)
     out.push_back(planner::shortest_dubins({{xy(rng), xy(rng)}, heading(rng)}, {{xy(rng), xy(rng)}, heading(rng)}, rho(rng)));
   return out;
+}
+
+// The plain path test: the coarse probes by depth, then every chord of the fine sampling
+// with the segment test (what path_in_waste must answer, however it skips).
+bool in_waste_by_every_chord(const planner::WasteMap& waste, const planner::DubinsPath& path) {
+  for (const Pose& x : planner::sample(path, std::max(path.length / 32.0, 1.0)))
+    if (waste.depth(x.p) > waste.tolerance()) return false;
+  const std::vector<Pose> fine = planner::sample(path, 50.0, 0.5 * waste.tolerance());
+  for (size_t k = 1; k < fine.size(); ++k)
+    if (!waste.segment_in_waste(fine[k - 1].p, fine[k].p)) return false;
+  return true;
 }
 
 }  // namespace
@@ -59,10 +65,7 @@ TEST(WasteMap, PathTestAnswersAsTestingEveryChord) {
     // Short paths so that many stay in waste; the plain test: every chord of the fine
     // sampling with the segment test, after the same coarse probes.
     const planner::DubinsPath q = planner::shortest_dubins(p.start, {p.start.p + 0.3 * (p.end.p - p.start.p), p.end.theta}, p.rho);
-    bool plain = true;
-    for (const Pose& x : planner::sample(q, std::max(q.length / 32.0, 1.0))) plain = plain && waste.depth(x.p) <= waste.tolerance();
-    const std::vector<Pose> fine = planner::sample(q, 50.0, 0.5 * waste.tolerance());
-    for (size_t k = 1; k < fine.size() && plain; ++k) plain = waste.segment_in_waste(fine[k - 1].p, fine[k].p);
+    const bool plain = in_waste_by_every_chord(waste, q);
     ASSERT_EQ(waste.path_in_waste(q), plain);
     in += plain ? 1 : 0;
   }
@@ -76,10 +79,7 @@ TEST(WasteMap, LongPathTestAnswersAsTestingEveryChord) {
   const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
   size_t in = 0;
   for (const planner::DubinsPath& p : random_paths(300, 9)) {
-    bool plain = true;
-    for (const Pose& x : planner::sample(p, std::max(p.length / 32.0, 1.0))) plain = plain && waste.depth(x.p) <= waste.tolerance();
-    const std::vector<Pose> fine = planner::sample(p, 50.0, 0.5 * waste.tolerance());
-    for (size_t k = 1; k < fine.size() && plain; ++k) plain = waste.segment_in_waste(fine[k - 1].p, fine[k].p);
+    const bool plain = in_waste_by_every_chord(waste, p);
     ASSERT_EQ(waste.path_in_waste(p), plain);
     in += plain ? 1 : 0;
   }
