@@ -65,8 +65,11 @@ MpcConfig mpc_config(const RunProfile& p, const formats::Trajectory& plan) {
   return c;
 }
 
-void write_log_head(RunLog& log, const RunOptions& o, const std::string& sha, const RunProfile& profile,
+// The profile lines are the settings the run uses: the pose port is the one bound (--pose-port,
+// or with --sim a free one), not the profile's default.
+void write_log_head(RunLog& log, const RunOptions& o, const std::string& sha, RunProfile profile, int pose_port,
                     const formats::Trajectory& plan, const std::optional<LoggedRun>& resumed) {
+  profile.pose.port = pose_port;
   if (resumed) {
     log.comment("resumed at progress " + number(resumed->last_progress) + " s after " + number(resumed->last_t) + " s");
     return;
@@ -116,7 +119,7 @@ int drive(const RunOptions& o, const RunProfile& profile, formats::Trajectory pl
   constexpr double kSolveBudget = 0.6;
   DeadlineController controller(std::move(mpc), kSolveBudget * profile.control.step * clock.wall_per_second());
   RunLog log(o.log, resumed.has_value());
-  write_log_head(log, o, sha, profile, reference.trajectory(), resumed);
+  write_log_head(log, o, sha, profile, poses.port(), reference.trajectory(), resumed);
   RobotLink link(port, profile.link, clock);
   StatusLine status(::isatty(STDERR_FILENO) == 1, clock.wall_per_second());
   poses.start();

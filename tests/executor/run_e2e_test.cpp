@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -35,8 +36,11 @@ constexpr double kSilentAfter = 0.2;  // s, [link] silent_after
 // The truth log samples every 10 ms and the link adds ~10 ms: allow both on top of the
 // three control periods the contract gives.
 constexpr double kZeroWithin = 3 * kPeriod + 0.02;
-// After a fault the true wheels must be below 1 mm/s within 0.5 s.
-constexpr double kStillWithin = 0.5;
+// After the zero command the true wheels must be below 1 mm/s within the simulated motor's
+// lag: kerf-sim's time constant, 0.05 s, takes a wheel from 160 mm/s to 1 mm/s in
+// 0.05 ln 160 = 0.25 s; one truth sample (10 ms) and the link (10 ms) on top. (Once this was
+// 0.5 s from the fault: a pose stop judged one period late, at 115 mm/s, missed it by 0.06 s.)
+constexpr double kStillAfterZero = 0.3;
 constexpr double kStillSpeed = 1.0;  // mm/s
 // Fault time: the robot is up to speed along the plan by then.
 constexpr double kFaultAt = 3.0;
@@ -91,11 +95,10 @@ bool moving_at(const std::vector<kerf::test::TruthRow>& truth, double t) {
   return false;
 }
 
-// One fault: the run stops with `status`, commands zero within three periods of
-// `detectable`, and the wheels are still within 0.5 s of `reachable`: the fault, or for a
-// frozen link the moment it thaws, since nothing reaches a robot before that.
-void expect_fault_stop(const std::string& name, const std::string& fault, const std::string& status, double detectable,
-                       double reachable = kFaultAt) {
+// One fault: the run stops with `status`, the robot receives zero within three periods of
+// `detectable` (for a frozen link, after it thaws: nothing reaches a robot before that), and
+// its wheels are still within kStillAfterZero of receiving it.
+void expect_fault_stop(const std::string& name, const std::string& fault, const std::string& status, double detectable) {
   const Paths p = paths(name);
   const auto r = run_process(command(p, "--sim-fault " + fault, kFaultTimeScale));
   EXPECT_EQ(r.status, 1) << r.out;
@@ -109,7 +112,7 @@ void expect_fault_stop(const std::string& name, const std::string& fault, const 
   ASSERT_TRUE(moving_at(truth, kFaultAt - 0.1)) << "the robot was not under way when the fault came";
   const double zero = first_zero_command(truth, kFaultAt);
   EXPECT_LE(zero - detectable, kZeroWithin) << "zero commanded at " << zero << " s";
-  EXPECT_LT(fastest_wheel_after(truth, reachable + kStillWithin), kStillSpeed);
+  EXPECT_LT(fastest_wheel_after(truth, zero + kStillAfterZero), kStillSpeed);
   const std::string bytes = kerf::test::read_bytes(p.capture);
   ASSERT_GE(bytes.size(), 5u);
   EXPECT_EQ(bytes.substr(bytes.size() - 5), kZeroDrive);
@@ -142,6 +145,13 @@ TEST(RunEndToEnd, WholeProgramOnTheSimulator) {
   for (const auto& row : log.rows) ASSERT_EQ(row.fields.size(), 17u);
   EXPECT_EQ(log.rows.back().status(), "done");
   EXPECT_TRUE(log.has_comment("# stopped done:"));
+  // The head gives the pose port the run bound (with --sim a free one), not the profile's 5600.
+  const auto port_line = std::find_if(log.comments.begin(), log.comments.end(),
+                                      [](const std::string& c) { return c.rfind("# pose.port ", 0) == 0; });
+  ASSERT_NE(port_line, log.comments.end());
+  const int port = std::stoi(port_line->substr(12));
+  EXPECT_GT(port, 0);
+  EXPECT_NE(port, 5600);
   // The robot ends stopped, on the plan.
   const auto truth = read_truth(p.truth);
   ASSERT_FALSE(truth.empty());
@@ -167,13 +177,9 @@ TEST(RunFaults, WheelStall) { expect_fault_stop("wheel_stall", at("wheel-stall",
 
 TEST(RunFaults, SerialFreeze) {
   // Noticed at T + 0.2 s; the zero waits in the link until the robot thaws at T + 0.3 s,
-  // within three periods of the noticing, and the wheels are still 0.5 s after the thaw.
-  // (Measured from the fault instead, a freeze of 0.25 s leaves the motors' 0.05 s lag
-  // 0.24 s to bring 120 mm/s under 1 mm/s, 120 e^-4.8 = 1.0: a coin toss; a shorter one is
-  // too close to the 0.2 s limit to be noticed every time.)
-  constexpr double kFreeze = 0.3;  // s
-  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.3"), "serial_silent", kFaultAt + kSilentAfter,
-                    kFaultAt + kFreeze);
+  // within three periods of the noticing, and the wheels are still kStillAfterZero after the
+  // thaw. (A shorter freeze is too close to the 0.2 s limit to be noticed every time.)
+  expect_fault_stop("serial_freeze", at("serial-freeze", ":0.3"), "serial_silent", kFaultAt + kSilentAfter);
 }
 
 TEST(RunFaults, Bump) { expect_fault_stop("bump", at("bump", ":left"), "bump", kFaultAt); }
@@ -204,12 +210,12 @@ TEST(RunSignals, SigtermMidRunLeavesAZeroDriveLast) {
   EXPECT_EQ(bytes.substr(bytes.size() - 7, 2), std::string("\x96\x00", 2));  // the stream paused first
   const auto truth = read_truth(p.truth);
   ASSERT_FALSE(truth.empty());
-  // From the last non-zero command on, the wheels are still within 0.5 s.
+  // From the last non-zero command on, the wheels are still within the motor's lag.
   double last_moving_cmd = 0;
   for (const auto& r : truth)
     if (r.ul_cmd != 0 || r.ur_cmd != 0) last_moving_cmd = r.t;
   ASSERT_GT(last_moving_cmd, 0.0);
-  EXPECT_LT(fastest_wheel_after(truth, last_moving_cmd + kStillWithin), kStillSpeed);
+  EXPECT_LT(fastest_wheel_after(truth, last_moving_cmd + kStillAfterZero), kStillSpeed);
 }
 
 TEST(RunResume, ContinuesAnInterruptedRunFromItsLastProgress) {
