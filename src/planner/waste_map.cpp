@@ -140,6 +140,10 @@ constexpr double kSkipMargin = 1e-9;
 
 namespace {
 
+// A disc's radius less the skip margin: a point within this of the centre, by arc length,
+// surely lies in the disc (kSkipMargin, relative to the centre's coordinates and the radius).
+double sure_radius(Point c, double r) { return r - kSkipMargin * (1.0 + std::abs(c.x) + std::abs(c.y) + r); }
+
 // |a - b| without hypot's care for overflow (coordinates are mm): within an ulp or two of
 // geometry::distance, far inside the discs' kClearanceShrink, so every disc stays waste.
 double plain_distance(Point a, Point b) {
@@ -198,7 +202,7 @@ class ChordRun {
   // not above zero when no disc holds the last point.
   double slack() const {
     if (!(radius_known_ && absorbed_ && radius_ > 0)) return 0.0;
-    return radius_ - reach_ - kSkipMargin * (1.0 + std::abs(from_.x) + std::abs(from_.y) + radius_);
+    return sure_radius(from_, radius_) - reach_;
   }
   // add(p) for a point within slack() of the last one along the path: absorbed.
   void absorb(Point p) {
@@ -315,7 +319,7 @@ bool WasteMap::probes_in_waste(const Probes& probes) const {
   };
   std::vector<Disc> discs;
   auto add_disc = [&](Point c, double r, double s) {
-    discs.push_back({c, r, s, r - kSkipMargin * (1.0 + std::abs(c.x) + std::abs(c.y) + r)});
+    discs.push_back({c, r, s, sure_radius(c, r)});
   };
   // A path's probes number a few dozen: their orders are made once.
   const size_t n = probes.size();
