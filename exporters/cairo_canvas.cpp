@@ -4,7 +4,10 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
+#include <cctype>
+#include <map>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 namespace kerf::exporters::canvas {
@@ -13,6 +16,30 @@ namespace {
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
+}
+
+// Cairo names an SVG's groups "surfaceN" after a count of every surface the process has made,
+// on any thread (each glyph halo of a PDF is one), so the same drawing came out with other ids
+// after other work: a PDF rendered beside it, another file of `kerf plan -j 2`. The ids, where
+// they are defined (id="surfaceN") and used (#surfaceN), are numbered again 1, 2, ... in the
+// order they first appear: the same drawing gives the same bytes.
+std::string numbered_surfaces(const std::string& svg) {
+  static constexpr std::string_view kName = "surface";
+  std::map<std::string_view, int> renamed;
+  std::string out;
+  out.reserve(svg.size());
+  size_t copied = 0;
+  for (size_t at = svg.find(kName); at != std::string::npos; at = svg.find(kName, at + kName.size())) {
+    const size_t digits = at + kName.size();
+    size_t end = digits;
+    while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
+    if (end == digits || at == 0 || (svg[at - 1] != '"' && svg[at - 1] != '#')) continue;
+    const std::string_view id(svg.data() + digits, end - digits);
+    const int n = renamed.emplace(id, static_cast<int>(renamed.size()) + 1).first->second;
+    out.append(svg, copied, digits - copied).append(std::to_string(n));
+    copied = end;
+  }
+  return out.append(svg, copied, std::string::npos);
 }
 
 }  // namespace
@@ -45,7 +72,7 @@ std::string svg_bytes(double width_pt, double height_pt, const std::string& who,
   cairo_svg_surface_set_document_unit(c.surface(), CAIRO_SVG_UNIT_PT);
   draw(c);
   c.finish();
-  return bytes;
+  return numbered_surfaces(bytes);
 }
 
 std::string pdf_bytes(double width_pt, double height_pt, const std::string& title, const std::string& who,

@@ -21,6 +21,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/input_error.hpp"
 #include "formats/profile.hpp"
+#include "pipeline/concurrent.hpp"
 #include "pipeline/pipeline.hpp"
 
 namespace kerf::cli {
@@ -57,6 +58,8 @@ pipeline::Settings settings_of(const PlanArgs& args, const formats::ToolProfile&
   s.planner.pilot_hole_radius = args.pilot_hole_radius;
   if (args.tooth_pitch) s.planner.tooth_pitch = *args.tooth_pitch;
   s.timing.dt = args.dt;
+  // Each of the files planned at once renders its outputs on its share of the cores.
+  s.output_threads = std::max(1u, pipeline::cores() / static_cast<unsigned>(std::min<size_t>(args.jobs, args.inputs.size())));
   return s;
 }
 
@@ -68,7 +71,7 @@ Outcome plan_one(const std::string& input, const std::string& outdir, const pipe
   try {
     const pipeline::Result result = pipeline::run(input, settings, outputs);
     const std::string stem = (fs::path(outdir) / fs::path(input).stem()).string();
-    pipeline::write_outputs(result, stem, outputs);
+    pipeline::write_outputs(result, stem, outputs, settings.output_threads);
     const bool complete = result.plan.status == planner::PlanStatus::Complete;
     return {complete ? ExitStatus::Ok : ExitStatus::Incomplete, plan_summary(input, stem, result, settings, outputs)};
   } catch (const formats::InputError& e) {

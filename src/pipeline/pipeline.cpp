@@ -2,12 +2,15 @@
 #include "pipeline/pipeline.hpp"
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "formats/atomic_file.hpp"
 #include "formats/digest.hpp"
 #include "formats/readers.hpp"
+#include "pipeline/concurrent.hpp"
 #include "planner/section_planner.hpp"
 #include "view/view.hpp"
 
@@ -43,6 +46,32 @@ exporters::PlanSource plan_source(const std::string& input, const Result& r, con
   src.duration = timing::duration(r.trajectory);
   src.chord_tol = s.read.tol.chord;
   return src;
+}
+
+// Renders the chosen outputs' bytes into r, each on its own task: they read only the plan,
+// the trajectory and the source, and each writes only its own member of r.
+void render_outputs(const std::string& input, const Settings& settings, const Outputs& outputs, Result& r) {
+  namespace fs = std::filesystem;
+  std::vector<std::function<void()>> tasks;
+  // The reports first: the PDF is most often the longest, and a long task begun last would
+  // leave the other threads idle at the end.
+  const std::vector<exporters::ReportFormat> formats = outputs.reports();
+  std::optional<exporters::ReportInput> report;
+  if (!formats.empty()) report = exporters::report_input(r.plan, r.trajectory, r.source);
+  r.reports.resize(formats.size());
+  for (size_t i = 0; i < formats.size(); ++i)
+    tasks.emplace_back([&, i] { r.reports[i] = {formats[i], exporters::render_report(*report, formats[i])}; });
+  if (outputs.has(Output::Gcode))
+    tasks.emplace_back([&] { r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode); });
+  // plan.json's text is made even when not written: the viewer is drawn from it.
+  if (outputs.has(Output::PlanJson) || outputs.has(Output::Viewer))
+    tasks.emplace_back([&] {
+      r.plan_json = exporters::plan_json(r.plan, r.source);
+      if (!outputs.has(Output::Viewer)) return;
+      const std::string where = fs::path(input).stem().string() + ".plan.json";
+      r.viewer = view::render_view(view::make_view_input(view::parse_view_plan(r.plan_json, where), r.trajectory, std::nullopt));
+    });
+  run_concurrently(tasks, settings.output_threads);
 }
 
 }  // namespace
@@ -111,30 +140,24 @@ Result run(const std::string& input, const Settings& settings, const Outputs& ou
   meta.tool = settings.tool_name;
   meta.robot = settings.robot_name;
   r.trajectory = timing::time_plan(r.plan, settings.timing, meta);
-
   r.source = plan_source(input, r, settings);
-  // plan.json's text is made even when not written: the viewer is drawn from it.
-  if (outputs.has(Output::PlanJson) || outputs.has(Output::Viewer)) r.plan_json = exporters::plan_json(r.plan, r.source);
-  if (outputs.has(Output::Gcode)) r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode);
-  if (outputs.has(Output::Viewer)) {
-    const std::string where = fs::path(input).stem().string() + ".plan.json";
-    r.viewer = view::render_view(view::make_view_input(view::parse_view_plan(r.plan_json, where), r.trajectory, std::nullopt));
-  }
-  const std::vector<exporters::ReportFormat> reports = outputs.reports();
-  if (!reports.empty()) {
-    const exporters::ReportInput report = exporters::report_input(r.plan, r.trajectory, r.source);
-    for (exporters::ReportFormat f : reports) r.reports.emplace_back(f, exporters::render_report(report, f));
-  }
+  render_outputs(input, settings, outputs, r);
   return r;
 }
 
-void write_outputs(const Result& r, const std::string& stem, const Outputs& outputs) {
-  if (outputs.has(Output::Trajectory)) formats::write_trajectory(stem + ".traj.csv", r.trajectory);
-  if (outputs.has(Output::Gcode)) formats::write_file_atomically(stem + ".gcode", r.gcode);
-  if (outputs.has(Output::PlanJson)) formats::write_file_atomically(stem + ".plan.json", r.plan_json);
-  for (const auto& [format, bytes] : r.reports)
-    formats::write_file_atomically(stem + "." + exporters::extension(format), bytes);
-  if (outputs.has(Output::Viewer)) formats::write_file_atomically(stem + ".html", r.viewer);
+void write_outputs(const Result& r, const std::string& stem, const Outputs& outputs, unsigned threads) {
+  std::vector<std::function<void()>> writes;
+  // The trajectory first: formatting its rows is the one write that takes CPU time.
+  if (outputs.has(Output::Trajectory))
+    writes.emplace_back([&] { formats::write_trajectory(stem + ".traj.csv", r.trajectory); });
+  auto write = [&](std::string path, const std::string& bytes) {
+    writes.emplace_back([path = std::move(path), &bytes] { formats::write_file_atomically(path, bytes); });
+  };
+  if (outputs.has(Output::Gcode)) write(stem + ".gcode", r.gcode);
+  if (outputs.has(Output::PlanJson)) write(stem + ".plan.json", r.plan_json);
+  for (const auto& [format, bytes] : r.reports) write(stem + "." + exporters::extension(format), bytes);
+  if (outputs.has(Output::Viewer)) write(stem + ".html", r.viewer);
+  run_concurrently(writes, threads);
 }
 
 }  // namespace kerf::pipeline

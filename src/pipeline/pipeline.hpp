@@ -5,7 +5,11 @@
 //   1. Settings s = settings_for(tool, robot);  (or Settings{} for the built-in defaults)
 //      then adjust s.read, s.planner, s.timing as the options say;
 //   2. Result r = run(input, s, outputs);  (outputs: which files' bytes to make, may be empty)
-//   3. write_outputs(r, stem, outputs) writes STEM.traj.csv, STEM.gcode, ... each atomically.
+//   3. write_outputs(r, stem, outputs, s.output_threads) writes STEM.traj.csv, STEM.gcode, ...
+//      each atomically.
+// The outputs are rendered, and then written, side by side on s.output_threads threads
+// (concurrent.hpp): the same bytes as one after the other, sooner on a machine with cores to
+// spare.
 // It does NOT print, choose file names, check the plan (src/check does) or catch errors:
 // formats::InputError, geometry::GeometryError and formats::WriteError reach the caller.
 #pragma once
@@ -54,6 +58,9 @@ struct Settings {
   std::string tool_name;          // for the trajectory's metadata and the report
   std::string robot_name;
   std::string kerf_version = KERF_VERSION;
+  // Threads that render the outputs side by side (1: one after the other). kerf plan gives
+  // each of its -j files an equal share of the cores.
+  unsigned output_threads = 1;
 };
 
 // The planner, timing and G-code settings of a tool on a robot; reading stays at its defaults.
@@ -74,7 +81,8 @@ struct Result {
 Result run(const std::string& input, const Settings& settings, const Outputs& outputs);
 
 // Writes the chosen outputs beside `stem` (STEM.traj.csv, ...), each whole under a temporary
-// name and renamed. Throws formats::WriteError; files already written stay.
-void write_outputs(const Result& result, const std::string& stem, const Outputs& outputs);
+// name and renamed, on up to `threads` threads. Throws formats::WriteError (of the first file
+// in the order above that failed) once every write has ended; the files written stay.
+void write_outputs(const Result& result, const std::string& stem, const Outputs& outputs, unsigned threads = 1);
 
 }  // namespace kerf::pipeline

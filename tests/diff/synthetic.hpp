@@ -13,29 +13,11 @@
 #include <vector>
 
 #include "formats/trajectory.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace kerf::test::diff {
 
-// A fresh folder under the system's temporary folder, removed when the test ends.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("kerf_diff_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
+using kerf::test::TempDir;
 
 struct Pose {
   double x = 0.0, y = 0.0, theta = 0.0;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "formats/readers.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace kerf::test::dxf {
 
@@ -25,36 +26,13 @@ using kerf::formats::read_dxf;
 using kerf::formats::ReadOptions;
 using kerf::geometry::Point;
 namespace fs = std::filesystem;
+using kerf::test::TempDir;
 
 inline std::string sample(const std::string& name) { return std::string(KERF_SOURCE_DIR) + "/samples/" + name; }
 inline std::string bad(const std::string& name) {
   return std::string(KERF_SOURCE_DIR) + "/tests/data/dxf/" + name;
 }
 
-// A fresh folder for files a test writes, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("kerf_dxf_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
-             std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
- private:
-  fs::path path_;
-};
 
 // Writes minimal but valid ASCII DXF: optional header, blocks, entities.
 class Dxf {
