@@ -191,5 +191,12 @@ inline constexpr int kLegMemoBits = 13;
 // Pinned by: WasteMap.PathTestAnswersAsTestingEveryChord,
 // WasteMap.LongPathTestAnswersAsTestingEveryChord, the byte-identical plans.
 inline constexpr double kDiscChords = 1.0;
+// Path tests (waste_map.cpp, path_in_waste): after the coarse probes, the chords of a path's
+// last this many mm are tested before the rest. Links that pass the probes and fail mostly
+// graze the curve just before the touch they arrive at (the noisy blob: 28 000 of 50 000
+// within 20 mm of the end); 8 mm was faster there than 20 or 40. Speed only: every chord is
+// tested once, and the answer is whether all of them pass, in whatever order.
+// Pinned by: WasteMap.PathTestWithItsTailFirstAnswersAsTestingEveryChord, the byte-identical plans.
+inline constexpr double kTailFirstMm = 8.0;
 
 }  // namespace kerf::planner::tuning

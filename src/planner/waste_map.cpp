@@ -250,15 +250,16 @@ std::vector<size_t> middle_out(size_t n) {
   return order;
 }
 
-// The fine test of path_in_waste: add() for every pose, but the poses that the disc holding
-// the last one surely holds by their arc length (a chord is never longer than its arc) are
-// skipped without being made, and the last of them is absorbed: the same chords tested.
-bool chords_in_waste(const PathSamples& ps, ChordRun& run) {
-  for (size_t i = 0; i < ps.size();) {
-    if (const double slack = run.slack(); i > 0 && slack > 0) {
+// The fine test of path_in_waste over poses first..end-1 (the chords between them): add()
+// for every pose, but the poses that the disc holding the last one surely holds by their
+// arc length (a chord is never longer than its arc) are skipped without being made, and the
+// last of them is absorbed: the same chords tested.
+bool chords_in_waste(const PathSamples& ps, ChordRun& run, size_t first, size_t end) {
+  for (size_t i = first; i < end;) {
+    if (const double slack = run.slack(); i > first && slack > 0) {
       const double base = ps.arc(i - 1);
       size_t j = i;
-      while (j < ps.size() && ps.arc(j) - base < slack) ++j;
+      while (j < end && ps.arc(j) - base < slack) ++j;
       if (j > i) {
         run.absorb(ps.pose(j - 1).p);
         i = j;
@@ -363,8 +364,16 @@ bool WasteMap::path_in_waste(const DubinsPath& path) const {
   // poses their discs do not surely hold.
   const double coarse_step = std::max(path.length / 32.0, 1.0);
   if (!probes_in_waste(PathProbes{PathSamples(path, coarse_step, INFINITY)})) return false;
+  // The fine test is every chord's: its last kTailFirstMm go first, as a run of their own,
+  // then the rest from the start. A link that fails the fine test mostly grazes the curve
+  // just before the pose it arrives at (a touch behind a crest).
+  const PathSamples ps(path, 50.0, 0.5 * tol_);
+  size_t tail = ps.size() - 1;
+  while (tail > 0 && ps.arc(tail - 1) > path.length - tuning::kTailFirstMm) --tail;
+  ChordRun last(*this);
+  if (tail > 0 && !chords_in_waste(ps, last, tail - 1, ps.size())) return false;
   ChordRun run(*this);
-  return chords_in_waste(PathSamples(path, 50.0, 0.5 * tol_), run);
+  return chords_in_waste(ps, run, 0, tail > 0 ? tail : ps.size());
 }
 
 }  // namespace kerf::planner

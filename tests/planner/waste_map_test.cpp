@@ -4,12 +4,14 @@
 // the depth grid's bounds hold the exact depth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "geometry/outline.hpp"
 #include "planner/depth_grid.hpp"
+#include "planner/tuning.hpp"
 #include "planner/waste_map.hpp"
 #include "tests/planner/slotted_plate.hpp"
 
@@ -145,4 +147,54 @@ TEST(WasteMap, PolylineAlongTheBoundaryAnswersAsTestingEveryChord) {
   }
   EXPECT_GT(in, 30u);  // both answers occur
   EXPECT_LT(in, total - 30u);
+}
+
+// Paths that leave the waste for a stretch g mm before they end, a few hundredths of a mm
+// into material (within tol or past it): right arcs that come closest to the slot's side
+// (x = 270, material at x < 270), and 80 mm straights that clip the plate's corner at
+// (270, 0) (two chords of 40 mm). path_in_waste tests the chords of the last kTailFirstMm
+// first, then the rest: the same answer as every chord, whether the chords that leave the
+// waste lie in the last kTailFirstMm, before them, or (one chord) across where they meet.
+TEST(WasteMap, PathTestWithItsTailFirstAnswersAsTestingEveryChord) {
+  const planner::WasteMap waste(slotted_plate_with_hole(), 0.02);
+  const double tol = waste.tolerance(), tail_mm = planner::tuning::kTailFirstMm, pi = std::numbers::pi;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> depth(0.0, 0.04), gap(0.0, 30.0), yc(60.0, 240.0), rho(40.0, 150.0),
+      unit(0.0, 1.0);
+  size_t in = 0, tail = 0, head = 0, seam = 0;
+  for (int run = 0; run < 4000; ++run) {
+    const double d = depth(rng), r = rho(rng);
+    planner::DubinsPath path;
+    if (run % 2) {
+      // On a circle whose leftmost point is d deep: from 40 mm before it to g after it.
+      const double g = gap(rng);
+      const Point c{270.0 + r - d, yc(rng)};
+      auto on_circle = [&](double phi) { return Pose{c + r * Point{std::cos(phi), std::sin(phi)}, phi - pi / 2}; };
+      path = planner::shortest_dubins(on_circle(pi + 40.0 / r), on_circle(pi - g / r), r);
+    } else {
+      // Heading (1, 1) through (270 - d, d), the point of the corner's clip that is d deep.
+      const double g = 80.0 * unit(rng);
+      const Point m{270.0 - d, d}, u{std::sqrt(0.5), std::sqrt(0.5)};
+      path = planner::shortest_dubins({m - (80.0 - g) * u, pi / 4}, {m + g * u, pi / 4}, r);
+    }
+    const bool plain = in_waste_by_every_chord(waste, path);
+    ASSERT_EQ(waste.path_in_waste(path), plain) << "run " << run;
+    in += plain ? 1 : 0;
+    const planner::PathSamples ps(path, 50.0, 0.5 * tol);
+    std::vector<size_t> out;
+    for (size_t k = 1; k < ps.size(); ++k)
+      if (!waste.segment_in_waste(ps.pose(k - 1).p, ps.pose(k).p)) out.push_back(k);
+    if (out.empty()) continue;
+    // Where the chords that leave the waste start: each within the tail, each before the
+    // chord that leads into it, or that chord alone.
+    auto in_tail = [&](size_t k) { return ps.arc(k - 1) > path.length - tail_mm; };
+    auto is_seam = [&](size_t k) { return !in_tail(k) && ps.arc(k) > path.length - tail_mm; };
+    if (std::all_of(out.begin(), out.end(), in_tail)) ++tail;
+    else if (out.size() == 1 && is_seam(out[0])) ++seam;
+    else if (std::none_of(out.begin(), out.end(), [&](size_t k) { return in_tail(k) || is_seam(k); })) ++head;
+  }
+  EXPECT_GT(in, 1000u);  // every kind occurs
+  EXPECT_GT(tail, 100u);
+  EXPECT_GT(head, 100u);
+  EXPECT_GT(seam, 100u);
 }
