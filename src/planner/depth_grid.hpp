@@ -40,7 +40,10 @@ class DepthGrid {
                            static_cast<uint64_t>(static_cast<int64_t>(fy) + kMaxIndex);
       auto [it, fresh] = cells_[level].try_emplace(key, 0.0);
       if (fresh) it->second = exact(c);
-      const double r = geometry::distance(q, c);
+      // |q - c| without hypot's care for overflow (coordinates are mm): within an ulp or two,
+      // far inside the margins the callers leave round a threshold.
+      const double dx = q.x - c.x, dy = q.y - c.y;
+      const double r = std::sqrt(dx * dx + dy * dy);
       b = {it->second - r, it->second + r};
       if (b.hi < below || b.lo > above) return b;
     }
