@@ -11,7 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 #include "geometry/types.hpp"
 #include "planner/tuning.hpp"
@@ -38,13 +38,13 @@ class DepthGrid {
       const geometry::Point c{(fx + 0.5) * h, (fy + 0.5) * h};
       const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(fx) + kMaxIndex) << 32) |
                            static_cast<uint64_t>(static_cast<int64_t>(fy) + kMaxIndex);
-      auto [it, fresh] = cells_[level].try_emplace(key, 0.0);
-      if (fresh) it->second = exact(c);
+      const double* known = cells_[level].find(key);
+      const double centre = known ? *known : cells_[level].insert(key, exact(c));
       // |q - c| without hypot's care for overflow (coordinates are mm): within an ulp or two,
       // far inside the margins the callers leave round a threshold.
       const double dx = q.x - c.x, dy = q.y - c.y;
       const double r = std::sqrt(dx * dx + dy * dy);
-      b = {it->second - r, it->second + r};
+      b = {centre - r, centre + r};
       if (b.hi < below || b.lo > above) return b;
     }
     return b;
@@ -53,7 +53,48 @@ class DepthGrid {
  private:
   static constexpr size_t kLevels = std::size(tuning::kDepthCellsMm);
   static constexpr double kMaxIndex = 2147483648.0;  // 2^31: the index fits 32 bits
-  std::array<std::unordered_map<uint64_t, double>, kLevels> cells_;
+  // Cell centres' depths by key (never 0: both indices are offset by kMaxIndex and above
+  // -kMaxIndex), open addressing with linear probing, at most half full.
+  class Cells {
+   public:
+    const double* find(uint64_t key) const {
+      if (keys_.empty()) return nullptr;
+      for (size_t i = slot(key);; i = (i + 1) & mask_) {
+        if (keys_[i] == key) return &values_[i];
+        if (keys_[i] == 0) return nullptr;
+      }
+    }
+    // Files a key find() did not find.
+    double insert(uint64_t key, double value) {
+      if (2 * (count_ + 1) > keys_.size()) grow();
+      size_t i = slot(key);
+      while (keys_[i] != 0) i = (i + 1) & mask_;
+      keys_[i] = key;
+      values_[i] = value;
+      ++count_;
+      return value;
+    }
+
+   private:
+    size_t slot(uint64_t key) const { return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+    void grow() {
+      std::vector<uint64_t> keys = std::move(keys_);
+      std::vector<double> values = std::move(values_);
+      const size_t size = keys.empty() ? 1024 : 2 * keys.size();
+      keys_.assign(size, 0);
+      values_.assign(size, 0.0);
+      mask_ = size - 1;
+      shift_ = 64 - std::countr_zero(size);
+      count_ = 0;
+      for (size_t i = 0; i < keys.size(); ++i)
+        if (keys[i] != 0) insert(keys[i], values[i]);
+    }
+    std::vector<uint64_t> keys_;
+    std::vector<double> values_;
+    size_t mask_ = 0, count_ = 0;
+    int shift_ = 64;
+  };
+  std::array<Cells, kLevels> cells_;
 };
 
 // Exact depths of recently probed points, direct-mapped by the point's bits.
