@@ -76,85 +76,75 @@ int remove_stale_temporaries(const std::string& dir) {
 WriteError::WriteError(std::string file, std::string reason)
     : std::runtime_error(file + ": " + reason), file_(std::move(file)), reason_(std::move(reason)) {}
 
-namespace {
+PendingFile::PendingFile(const std::string& path) : path_(path) {
+  const fs::path target(path);
+  if (target.filename().empty()) throw WriteError(path, "not a file name");
+  dir_ = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+  sweep_once(dir_);
+  static std::atomic<unsigned> counter{0};
+  for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+    std::string name = ".";
+    name.append(target.filename().string()).append(kTemporaryTag).append(std::to_string(::getpid()));
+    name.append("-").append(std::to_string(counter++));
+    tmp_ = (fs::path(dir_) / name).string();
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ < 0 && errno != EEXIST)
+      throw WriteError(path, "cannot create a temporary file in " + dir_ + ": " + errno_text());
+  }
+  if (fd_ < 0) throw WriteError(path, "cannot find a free temporary name in " + dir_);
+}
 
-// The temporary file beside the target: created, written, then renamed over it by commit();
-// removed if the writer gives up or is left before commit().
-class Temporary {
- public:
-  explicit Temporary(const std::string& path) : path_(path) {
-    const fs::path target(path);
-    if (target.filename().empty()) throw WriteError(path, "not a file name");
-    dir_ = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    sweep_once(dir_);
-    static std::atomic<unsigned> counter{0};
-    for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
-      std::string name = ".";
-      name.append(target.filename().string()).append(kTemporaryTag).append(std::to_string(::getpid()));
-      name.append("-").append(std::to_string(counter++));
-      tmp_ = (dir_ / name).string();
-      fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-      if (fd_ < 0 && errno != EEXIST)
-        throw WriteError(path, "cannot create a temporary file in " + dir_.string() + ": " + errno_text());
+PendingFile::~PendingFile() {
+  if (committed_) return;
+  if (fd_ >= 0) ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+void PendingFile::write(std::string_view bytes) {
+  if (fd_ < 0) throw WriteError(path_, "written after it was finished");
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      give_up("cannot write");
     }
-    if (fd_ < 0) throw WriteError(path, "cannot find a free temporary name in " + dir_.string());
+    done += static_cast<size_t>(n);
   }
-  ~Temporary() {
-    if (committed_) return;
-    if (fd_ >= 0) ::close(fd_);
-    ::unlink(tmp_.c_str());
+}
+
+void PendingFile::finish() {
+  if (fd_ < 0) return;
+  if (::fsync(fd_) != 0) give_up("cannot sync");
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  if (rc != 0) give_up("cannot close");
+}
+
+void PendingFile::commit() {
+  finish();
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) give_up("cannot rename the temporary file into place");
+  committed_ = true;
+  // Make the rename itself durable; the file is complete either way, so errors are ignored.
+  const int dfd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    (void)::fsync(dfd);
+    ::close(dfd);
   }
-  Temporary(const Temporary&) = delete;
-  Temporary& operator=(const Temporary&) = delete;
+}
 
-  void write(std::string_view bytes) {
-    size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        give_up("cannot write");
-      }
-      done += static_cast<size_t>(n);
-    }
-  }
-
-  void commit() {
-    if (::fsync(fd_) != 0) give_up("cannot sync");
-    const int rc = ::close(fd_);
-    fd_ = -1;
-    if (rc != 0) give_up("cannot close");
-    if (::rename(tmp_.c_str(), path_.c_str()) != 0) give_up("cannot rename the temporary file into place");
-    committed_ = true;
-    // Make the rename itself durable; the file is complete either way, so errors are ignored.
-    const int dfd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dfd >= 0) {
-      (void)::fsync(dfd);
-      ::close(dfd);
-    }
-  }
-
- private:
-  [[noreturn]] void give_up(const std::string& what) {
-    throw WriteError(path_, what + ": " + errno_text());  // the destructor removes the temporary
-  }
-
-  std::string path_, tmp_;
-  fs::path dir_;
-  int fd_ = -1;
-  bool committed_ = false;
-};
-
-}  // namespace
+void PendingFile::give_up(const std::string& what) {
+  throw WriteError(path_, what + ": " + errno_text());  // the destructor removes the temporary
+}
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  Temporary file(path);
+  PendingFile file(path);
   file.write(content);
   file.commit();
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(const ByteSink&)>& produce) {
-  Temporary file(path);
+  PendingFile file(path);
   produce([&file](std::string_view bytes) { file.write(bytes); });
   file.commit();
 }

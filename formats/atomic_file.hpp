@@ -30,6 +30,29 @@ class WriteError : public std::runtime_error {
   std::string file_, reason_;
 };
 
+// A file made whole under a temporary name beside its target, and put in place only by
+// commit(): several files can be made side by side and then all renamed once every one is
+// complete, so that a failure in any leaves every target as it was. Destroyed before
+// commit(), it removes its temporary. One thread at a time per object.
+class PendingFile {
+ public:
+  explicit PendingFile(const std::string& path);  // creates the temporary; throws WriteError
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  void write(std::string_view bytes);  // throws WriteError
+  void finish();                       // syncs and closes: complete on disk, not yet in place
+  void commit();                       // finish(), then renames it over the target
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void give_up(const std::string& what);
+  std::string path_, tmp_, dir_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
 // Throws WriteError (the target untouched) when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 

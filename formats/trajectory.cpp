@@ -394,21 +394,26 @@ Trajectory read_trajectory(const std::string& path) {
   return tr;
 }
 
-void write_trajectory(const std::string& path, const Trajectory& trajectory) {
-  // Everything is validated before anything is touched.
+void write_trajectory(PendingFile& file, const Trajectory& trajectory) {
+  // Everything is validated before a byte is written.
   std::string piece = header(trajectory);
   for (size_t i = 0; i < trajectory.rows.size(); ++i) check_row(trajectory.rows[i], i);
-  write_file_atomically(path, [&](const ByteSink& sink) {
-    piece.reserve(kWritePiece + 256);
-    for (const TrajectoryRow& r : trajectory.rows) {
-      append_row(piece, r);
-      if (piece.size() >= kWritePiece) {
-        sink(piece);
-        piece.clear();
-      }
+  piece.reserve(kWritePiece + 256);
+  for (const TrajectoryRow& r : trajectory.rows) {
+    append_row(piece, r);
+    if (piece.size() >= kWritePiece) {
+      file.write(piece);
+      piece.clear();
     }
-    sink(piece);
-  });
+  }
+  file.write(piece);
+}
+
+void write_trajectory(const std::string& path, const Trajectory& trajectory) {
+  // A row that cannot be written throws before the file is in place: the temporary goes.
+  PendingFile file(path);
+  write_trajectory(file, trajectory);
+  file.commit();
 }
 
 }  // namespace kerf::formats

@@ -69,4 +69,9 @@ Trajectory read_trajectory(const std::string& path);
 // bad dir or kind, bad extra_json; nothing is touched), WriteError for I/O failures.
 void write_trajectory(const std::string& path, const Trajectory& trajectory);
 
+// The same into a file being made (atomic_file.hpp), left for its owner to commit: a plan's
+// files are made side by side and put in place together. Throws as above; on a throw the
+// file holds part of the trajectory, and its owner drops it.
+void write_trajectory(PendingFile& file, const Trajectory& trajectory);
+
 }  // namespace kerf::formats

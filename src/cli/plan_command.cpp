@@ -63,15 +63,14 @@ pipeline::Settings settings_of(const PlanArgs& args, const formats::ToolProfile&
   return s;
 }
 
-// Everything is computed before the first file is written; each file is written whole under
-// a temporary name and renamed.
+// Every file is made whole under a temporary name, and all are renamed into place once every
+// one is complete: a failure leaves the earlier outputs as they were.
 Outcome plan_one(const std::string& input, const std::string& outdir, const pipeline::Settings& settings,
                  const pipeline::Outputs& outputs) {
   namespace fs = std::filesystem;
   try {
-    const pipeline::Result result = pipeline::run(input, settings, outputs);
     const std::string stem = (fs::path(outdir) / fs::path(input).stem()).string();
-    pipeline::write_outputs(result, stem, outputs, settings.output_threads);
+    const pipeline::Result result = pipeline::run_and_write(input, settings, outputs, stem);
     const bool complete = result.plan.status == planner::PlanStatus::Complete;
     return {complete ? ExitStatus::Ok : ExitStatus::Incomplete, plan_summary(input, stem, result, settings, outputs)};
   } catch (const formats::InputError& e) {

@@ -1,8 +1,10 @@
 // read -> plan -> time -> export for one drawing (pipeline.hpp).
 #include "pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -48,30 +50,103 @@ exporters::PlanSource plan_source(const std::string& input, const Result& r, con
   return src;
 }
 
-// Renders the chosen outputs' bytes into r, each on its own task: they read only the plan,
-// the trajectory and the source, and each writes only its own member of r.
-void render_outputs(const std::string& input, const Settings& settings, const Outputs& outputs, Result& r) {
-  namespace fs = std::filesystem;
-  std::vector<std::function<void()>> tasks;
-  // The reports first: the PDF is most often the longest, and a long task begun last would
-  // leave the other threads idle at the end.
+using Tasks = std::vector<std::function<void()>>;
+using FileSlot = std::optional<formats::PendingFile>;
+
+// How long a report format takes to render, longest first: a long task begun last would
+// leave the other threads idle at the end.
+int render_rank(exporters::ReportFormat f) {
+  switch (f) {
+    case exporters::ReportFormat::Pdf: return 0;  // every page, tables and insets
+    case exporters::ReportFormat::Png: return 1;  // the overview, rasterised
+    case exporters::ReportFormat::Svg: return 2;  // the overview
+  }
+  return 3;
+}
+
+// The tasks that render the chosen outputs' bytes into r, the longest first. Each reads only
+// the plan, the trajectory, the source and `report`, and writes only its own member of r.
+Tasks render_tasks(const std::string& input, const Settings& settings, const Outputs& outputs, Result& r,
+                   std::optional<exporters::ReportInput>& report) {
+  Tasks tasks;
   const std::vector<exporters::ReportFormat> formats = outputs.reports();
-  std::optional<exporters::ReportInput> report;
   if (!formats.empty()) report = exporters::report_input(r.plan, r.trajectory, r.source);
   r.reports.resize(formats.size());
-  for (size_t i = 0; i < formats.size(); ++i)
-    tasks.emplace_back([&, i] { r.reports[i] = {formats[i], exporters::render_report(*report, formats[i])}; });
+  std::vector<size_t> order(formats.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return render_rank(formats[a]) < render_rank(formats[b]); });
+  // The tasks outlive this function: they hold r, `report` and the caller's arguments by
+  // reference, and what is local here by value.
+  for (size_t i : order)
+    tasks.emplace_back([&r, &report, i, format = formats[i]] {
+      r.reports[i] = {format, exporters::render_report(*report, format)};
+    });
   if (outputs.has(Output::Gcode))
-    tasks.emplace_back([&] { r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode); });
+    tasks.emplace_back([&r, &settings] { r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode); });
   // plan.json's text is made even when not written: the viewer is drawn from it.
   if (outputs.has(Output::PlanJson) || outputs.has(Output::Viewer))
-    tasks.emplace_back([&] {
+    tasks.emplace_back([&r, &input, viewer = outputs.has(Output::Viewer)] {
       r.plan_json = exporters::plan_json(r.plan, r.source);
-      if (!outputs.has(Output::Viewer)) return;
-      const std::string where = fs::path(input).stem().string() + ".plan.json";
+      if (!viewer) return;
+      const std::string where = std::filesystem::path(input).stem().string() + ".plan.json";
       r.viewer = view::render_view(view::make_view_input(view::parse_view_plan(r.plan_json, where), r.trajectory, std::nullopt));
     });
-  run_concurrently(tasks, settings.output_threads);
+  return tasks;
+}
+
+// Makes the trajectory's file, its rows formatted as they are written: of the files, the one
+// that takes CPU time.
+std::function<void()> trajectory_file(const Result& r, const std::string& stem, FileSlot& slot) {
+  return [&r, path = stem + ".traj.csv", &slot] {
+    slot.emplace(path);
+    formats::write_trajectory(*slot, r.trajectory);
+    slot->finish();
+  };
+}
+
+// The tasks that make the files of the rendered outputs beside `stem`, one slot each, in the
+// order of kAllOutputs; `slots` is sized here and must not move while they run.
+Tasks rendered_files(const Result& r, const std::string& stem, const Outputs& outputs, std::vector<FileSlot>& slots) {
+  std::vector<std::pair<std::string, const std::string*>> files;
+  if (outputs.has(Output::Gcode)) files.emplace_back(stem + ".gcode", &r.gcode);
+  if (outputs.has(Output::PlanJson)) files.emplace_back(stem + ".plan.json", &r.plan_json);
+  for (const auto& [format, bytes] : r.reports) files.emplace_back(stem + "." + exporters::extension(format), &bytes);
+  if (outputs.has(Output::Viewer)) files.emplace_back(stem + ".html", &r.viewer);
+  slots = std::vector<FileSlot>(files.size());
+  Tasks tasks;
+  for (size_t i = 0; i < files.size(); ++i)
+    tasks.emplace_back([path = files[i].first, bytes = files[i].second, &slot = slots[i]] {
+      slot.emplace(path);
+      slot->write(*bytes);
+      slot->finish();
+    });
+  return tasks;
+}
+
+// Puts every file made in place, in order. Only a failed rename (after every file is whole)
+// leaves some targets new and the rest as they were.
+void commit(FileSlot& trajectory, std::vector<FileSlot>& files) {
+  if (trajectory) trajectory->commit();
+  for (FileSlot& f : files)
+    if (f) f->commit();
+}
+
+// Read, plan and time: everything before the outputs.
+Result planned(const std::string& input, const Settings& settings) {
+  namespace fs = std::filesystem;
+  Result r;
+  r.drawing = formats::read_drawing(input, settings.read);
+  r.plan = planner::SectionPlanner(settings.planner).solve(r.drawing.outline);
+  formats::TrajectoryMeta meta;
+  meta.source = fs::path(input).filename().string();
+  meta.source_sha256 = formats::sha256_of_file(input);
+  meta.kerf_version = settings.kerf_version;
+  meta.tool = settings.tool_name;
+  meta.robot = settings.robot_name;
+  r.trajectory = timing::time_plan(r.plan, settings.timing, meta);
+  r.source = plan_source(input, r, settings);
+  return r;
 }
 
 }  // namespace
@@ -128,36 +203,35 @@ Settings settings_for(const formats::ToolProfile& tool, const formats::RobotProf
 }
 
 Result run(const std::string& input, const Settings& settings, const Outputs& outputs) {
-  namespace fs = std::filesystem;
-  Result r;
-  r.drawing = formats::read_drawing(input, settings.read);
-  r.plan = planner::SectionPlanner(settings.planner).solve(r.drawing.outline);
-
-  formats::TrajectoryMeta meta;
-  meta.source = fs::path(input).filename().string();
-  meta.source_sha256 = formats::sha256_of_file(input);
-  meta.kerf_version = settings.kerf_version;
-  meta.tool = settings.tool_name;
-  meta.robot = settings.robot_name;
-  r.trajectory = timing::time_plan(r.plan, settings.timing, meta);
-  r.source = plan_source(input, r, settings);
-  render_outputs(input, settings, outputs, r);
+  Result r = planned(input, settings);
+  std::optional<exporters::ReportInput> report;
+  run_concurrently(render_tasks(input, settings, outputs, r, report), settings.output_threads);
   return r;
 }
 
 void write_outputs(const Result& r, const std::string& stem, const Outputs& outputs, unsigned threads) {
-  std::vector<std::function<void()>> writes;
-  // The trajectory first: formatting its rows is the one write that takes CPU time.
+  FileSlot trajectory;
+  std::vector<FileSlot> files;
+  Tasks tasks = rendered_files(r, stem, outputs, files);
+  if (outputs.has(Output::Trajectory)) tasks.insert(tasks.begin(), trajectory_file(r, stem, trajectory));
+  run_concurrently(tasks, threads);
+  commit(trajectory, files);
+}
+
+Result run_and_write(const std::string& input, const Settings& settings, const Outputs& outputs,
+                     const std::string& stem) {
+  Result r = planned(input, settings);
+  FileSlot trajectory;
+  std::optional<exporters::ReportInput> report;
+  Tasks tasks = render_tasks(input, settings, outputs, r, report);
+  // After the longest render, so that the two start together on two threads.
   if (outputs.has(Output::Trajectory))
-    writes.emplace_back([&] { formats::write_trajectory(stem + ".traj.csv", r.trajectory); });
-  auto write = [&](std::string path, const std::string& bytes) {
-    writes.emplace_back([path = std::move(path), &bytes] { formats::write_file_atomically(path, bytes); });
-  };
-  if (outputs.has(Output::Gcode)) write(stem + ".gcode", r.gcode);
-  if (outputs.has(Output::PlanJson)) write(stem + ".plan.json", r.plan_json);
-  for (const auto& [format, bytes] : r.reports) write(stem + "." + exporters::extension(format), bytes);
-  if (outputs.has(Output::Viewer)) write(stem + ".html", r.viewer);
-  run_concurrently(writes, threads);
+    tasks.insert(tasks.begin() + (tasks.empty() ? 0 : 1), trajectory_file(r, stem, trajectory));
+  run_concurrently(tasks, settings.output_threads);
+  std::vector<FileSlot> files;
+  run_concurrently(rendered_files(r, stem, outputs, files), settings.output_threads);
+  commit(trajectory, files);
+  return r;
 }
 
 }  // namespace kerf::pipeline

@@ -6,10 +6,11 @@
 //      then adjust s.read, s.planner, s.timing as the options say;
 //   2. Result r = run(input, s, outputs);  (outputs: which files' bytes to make, may be empty)
 //   3. write_outputs(r, stem, outputs, s.output_threads) writes STEM.traj.csv, STEM.gcode, ...
-//      each atomically.
-// The outputs are rendered, and then written, side by side on s.output_threads threads
-// (concurrent.hpp): the same bytes as one after the other, sooner on a machine with cores to
-// spare.
+//   or, for 2 and 3 at once, run_and_write(input, s, outputs, stem), which writes the
+//   trajectory while the other outputs render (what kerf plan calls).
+// The outputs are rendered, and their files made, side by side on s.output_threads threads
+// (concurrent.hpp): the same bytes as one after the other. Every file is made whole under a
+// temporary name first, and they are renamed into place only once all are complete.
 // It does NOT print, choose file names, check the plan (src/check does) or catch errors:
 // formats::InputError, geometry::GeometryError and formats::WriteError reach the caller.
 #pragma once
@@ -80,9 +81,15 @@ struct Result {
 // Reads `input`, plans, times, and renders the chosen outputs. Writes nothing.
 Result run(const std::string& input, const Settings& settings, const Outputs& outputs);
 
-// Writes the chosen outputs beside `stem` (STEM.traj.csv, ...), each whole under a temporary
-// name and renamed, on up to `threads` threads. Throws formats::WriteError (of the first file
-// in the order above that failed) once every write has ended; the files written stay.
+// Writes the chosen outputs beside `stem` (STEM.traj.csv, ...) on up to `threads` threads:
+// each made whole under a temporary name, then all renamed into place. Throws
+// formats::WriteError (the first failing file in the order above) once every file has ended,
+// with every target as it was (but after a failed rename, which is past every write).
 void write_outputs(const Result& result, const std::string& stem, const Outputs& outputs, unsigned threads = 1);
+
+// run() and write_outputs() in one, on settings.output_threads threads: the trajectory's file
+// is made while the other outputs render. Throws as both do, with every target as it was.
+Result run_and_write(const std::string& input, const Settings& settings, const Outputs& outputs,
+                     const std::string& stem);
 
 }  // namespace kerf::pipeline

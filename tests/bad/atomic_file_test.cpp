@@ -107,6 +107,37 @@ TEST_F(StaleTemporaries, PiecesAreWrittenInOrderAndAFailedProducerTouchesNothing
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
+// A pending file is in place only once committed: dropped before, complete or not, it leaves
+// the target as it was and no temporary; committed, it replaces the target whole.
+TEST_F(StaleTemporaries, APendingFileIsInPlaceOnlyOnceCommitted) {
+  const std::string path = (dir_ / "plan.gcode").string();
+  std::ofstream(path) << "old";
+  auto text = [&] {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  auto entries = [&] { return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()); };
+  {
+    PendingFile f(path);
+    f.write("new");
+    EXPECT_EQ(entries(), 2);  // the target and the temporary
+  }
+  {
+    PendingFile f(path);
+    f.write("new");
+    f.finish();  // whole on disk, still not in place
+    EXPECT_THROW(f.write("more"), WriteError);
+  }
+  EXPECT_EQ(text(), "old");
+  EXPECT_EQ(entries(), 1);
+  PendingFile f(path);
+  f.write("new ");
+  f.write("file");
+  f.commit();
+  EXPECT_EQ(text(), "new file");
+  EXPECT_EQ(entries(), 1);
+}
+
 TEST_F(StaleTemporaries, AMissingFolderIsNoError) {
   EXPECT_EQ(remove_stale_temporaries((dir_ / "absent").string()), 0);
 }

@@ -2,6 +2,7 @@
 // after the other (pipeline.hpp, output_threads).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
@@ -62,16 +63,37 @@ TEST(PipelineOutputs, SideBySideTheyAreTheBytesOfOneAfterTheOther) {
   }
 }
 
-TEST(PipelineOutputs, AFailedWriteIsReportedAfterTheOthersAreWritten) {
-  // The G-code's folder does not exist: its write fails, and the trajectory and plan.json,
-  // written beside it at the same time, are whole.
+TEST(PipelineOutputs, AFailedFileLeavesEveryTargetAsItWas) {
+  // The G-code's target is a folder, so its rename fails after every file is whole; the
+  // trajectory is put in place before it (the order of kAllOutputs), plan.json is not, and
+  // no temporary is left. (A file that fails before the renames leaves every target as it
+  // was: PendingFile's tests in tests/bad/atomic_file_test.cpp.)
   const Outputs some = parse_outputs("traj,gcode,json");
   const Result r = planned("keyhole.svg", some, 2);
   const test::TempDir dir("outputs-fail");
-  std::filesystem::create_directory(dir / "plan.gcode");  // a folder where the file would go
+  std::filesystem::create_directory(dir / "plan.gcode");
   EXPECT_THROW(write_outputs(r, dir.file("plan"), some, 3), formats::WriteError);
-  EXPECT_EQ(bytes_of(dir.file("plan.plan.json")), r.plan_json);
   EXPECT_FALSE(bytes_of(dir.file("plan.traj.csv")).empty());
+  EXPECT_FALSE(std::filesystem::exists(dir / "plan.plan.json"));
+
+  size_t left = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    if (e.path().filename().string().starts_with(".")) ++left;
+  EXPECT_EQ(left, 0u) << "a temporary file was left";
+}
+
+TEST(PipelineOutputs, RunAndWriteWritesWhatRunRendersAndWriteOutputsWrites) {
+  const Outputs all = parse_outputs("traj,gcode,json,svg,pdf,png,html");
+  const test::TempDir a("run-then-write"), b("run-and-write");
+  Settings s;
+  s.output_threads = 3;
+  write_outputs(run("samples/keyhole.svg", s, all), a.file("plan"), all, 3);
+  const Result r = run_and_write("samples/keyhole.svg", s, all, b.file("plan"));
+  EXPECT_FALSE(r.plan_json.empty());
+  for (Output o : kAllOutputs) {
+    const std::string name = std::string("plan.") + extension(o);
+    EXPECT_EQ(normalised(bytes_of(a.file(name))), normalised(bytes_of(b.file(name)))) << name;
+  }
 }
 
 }  // namespace
