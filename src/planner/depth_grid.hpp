@@ -80,7 +80,7 @@ class DepthGrid {
     void grow() {
       std::vector<uint64_t> keys = std::move(keys_);
       std::vector<double> values = std::move(values_);
-      const size_t size = keys.empty() ? 1024 : 2 * keys.size();
+      const size_t size = keys.empty() ? kFirstSlots : 2 * keys.size();
       keys_.assign(size, 0);
       values_.assign(size, 0.0);
       mask_ = size - 1;
@@ -89,6 +89,8 @@ class DepthGrid {
       for (size_t i = 0; i < keys.size(); ++i)
         if (keys[i] != 0) insert(keys[i], values[i]);
     }
+    // Slots at the first insert (16 KB; doubled whenever half full). Speed only.
+    static constexpr size_t kFirstSlots = 1024;
     std::vector<uint64_t> keys_;
     std::vector<double> values_;
     size_t mask_ = 0, count_ = 0;
