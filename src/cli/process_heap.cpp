@@ -25,10 +25,17 @@ constexpr int kTrimThresholdBytes = 256 << 20;
 constexpr int kHugeHeapBytes = 160 << 20;              // below the trim threshold: freed, it stays
 constexpr size_t kFirstBlockBytes = size_t{32} << 20;  // below the mmap threshold: from the heap
 constexpr int kDefaultTopPadBytes = 128 << 10;         // glibc's (mallopt(3))
+// One arena for every thread: kerf plan renders a file's outputs on several threads, and
+// each further arena is mapped afresh in 4 KiB pages, outside the huge-page stretch. Wavy at
+// 10^5 vertices, default outputs, two threads: 8.8 k minor faults -> 1.9 k, CPU 0.79 ->
+// 0.72 s, peak 129 -> 110 MB, wall 0.55 -> 0.52 s (fastest of 3, idle machine); the
+// threads' few large allocations do not contend for the one lock.
+constexpr int kArenas = 1;
 
 }  // namespace
 
 void prepare_heap() {
+  mallopt(M_ARENA_MAX, kArenas);
   if (mallopt(M_MMAP_THRESHOLD, kMmapThresholdBytes) == 0) mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's cap
   mallopt(M_TRIM_THRESHOLD, kTrimThresholdBytes);
   mallopt(M_TOP_PAD, kHugeHeapBytes);
