@@ -23,7 +23,9 @@ void run_concurrently(std::span<const std::function<void()>> tasks, unsigned thr
       }
     }
   };
-  const size_t helpers = std::min<size_t>(std::max(threads, 1u), tasks.size()) - (tasks.empty() ? 0 : 1);
+  // No more threads than tasks; the caller's thread is one of them.
+  const size_t wanted = std::min<size_t>(std::max(threads, 1u), tasks.size());
+  const size_t helpers = wanted > 0 ? wanted - 1 : 0;
   std::vector<std::jthread> pool;
   pool.reserve(helpers);
   for (size_t t = 0; t < helpers; ++t) {
