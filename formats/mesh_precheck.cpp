@@ -45,8 +45,9 @@ const std::map<std::string, size_t>& type_sizes() {
 
 class HeaderCheck {
  public:
-  HeaderCheck(const std::string& name, const std::string& head, uint64_t file_size)
-      : name_(name), head_(head), file_size_(file_size) {}
+  // magic_line: the line that holds "ply" (2 when one line end comes first).
+  HeaderCheck(const std::string& name, const std::string& head, uint64_t file_size, size_t magic_line)
+      : name_(name), head_(head), file_size_(file_size), magic_line_(magic_line) {}
 
   void run() {
     std::istringstream in(head_);
@@ -57,7 +58,7 @@ class HeaderCheck {
       ++line_no_;
       if (in.eof()) break;  // a last line without its end of line: the header is cut off
       if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (line_no_ == 1) continue;  // the magic, checked by the caller
+      if (line_no_ <= magic_line_) continue;  // the magic, checked by the caller
       std::istringstream words(line);
       std::string keyword;
       words >> keyword;
@@ -151,10 +152,20 @@ class HeaderCheck {
   const std::string& name_;
   const std::string& head_;
   uint64_t file_size_;
+  size_t magic_line_;
   size_t line_no_ = 0;
   std::optional<Encoding> encoding_;
   std::vector<Element> elements_;
 };
+
+// assimp's PLY importer skips one line end before its magic: it reads "\nply" and "\r\nply"
+// as PLY, and refuses "\n\nply", " ply" and "\rply". Found by fuzz_mesh: a header without
+// end_header after a blank first line held assimp for kerf's whole 10 s CPU limit
+// (tests/bad/mesh/ply_blank_first_line.ply). Returns where the magic may start.
+size_t ply_magic_at(const std::string& head) {
+  if (head.rfind("\r\n", 0) == 0) return 2;
+  return head.rfind('\n', 0) == 0 ? 1 : 0;
+}
 
 bool is_ply(const std::string& head) {
   return head.rfind("ply\n", 0) == 0 || head.rfind("ply\r\n", 0) == 0;
@@ -224,7 +235,10 @@ void check_3mf(const std::string& name, const std::string& head) {
 
 void check(const std::string& name, const std::string& head, uint64_t size, const std::string& hint) {
   if (size == 0) throw InputError(name, "", "the file is empty");
-  if (is_ply(head) || (hint == "ply" && starts_like_ply(head))) HeaderCheck(name, head, size).run();
+  const size_t magic = ply_magic_at(head);
+  const std::string after = head.substr(magic, 8);
+  if (is_ply(after) || (hint == "ply" && starts_like_ply(after)))
+    HeaderCheck(name, head, size, magic == 0 ? 1 : 2).run();
   else if (hint == "stl") check_stl(name, head, size);
   else if (hint == "off") check_off(name, head, size);
   else if (hint == "3mf") check_3mf(name, head);

@@ -101,6 +101,21 @@ TEST(PlyCheck, RefusesCountsTheDataCannotHold) {
             "PLY header line 3: element 'vertex' declares 3000 rows, but the 26 bytes after the header hold at most 4");
 }
 
+// assimp reads a PLY after one line end ("\nply", "\r\nply"), so the check does too; it
+// looped for kerf's whole CPU limit on such a header without end_header (found by fuzz_mesh).
+TEST(PlyCheck, ChecksAHeaderAfterOneLineEndAsAssimpReadsIt) {
+  for (const std::string lead : {"\n", "\r\n"}) {
+    EXPECT_EQ(ply_reason(lead + kHead + kBody), "passed");
+    std::string h = kHead;
+    h.replace(h.find("vertex 3"), 8, "vertex 3000");
+    EXPECT_EQ(ply_reason(lead + h + kBody),
+              "PLY header line 4: element 'vertex' declares 3000 rows, but the 26 bytes after the header hold at most 4");
+    EXPECT_EQ(ply_reason(lead + kHead.substr(0, 40)),
+              "PLY header: the header has no end_header line (the file is truncated)");
+  }
+  EXPECT_EQ(ply_reason("\n\n" + kHead.substr(0, 40)), "passed");  // assimp refuses the magic itself
+}
+
 TEST(PlyCheck, RefusesBinaryCountsTheDataCannotHold) {
   std::string h = kHead;
   h.replace(h.find("ascii"), 5, "binary_little_endian");

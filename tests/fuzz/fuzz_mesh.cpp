@@ -59,11 +59,14 @@ std::pair<std::string, std::string> split(const std::string& input) {
 
 // Tighter than kerf's (10 s of CPU, 30 s of wall time): an input, with the child's stack
 // printed after the wall limit (half as long again), must end inside libFuzzer's 10 s
-// timeout (scripts/fuzz), even on a loaded machine. 3 s of CPU read a 64 KiB input (the
-// target's largest) many times over in this build.
+// timeout (scripts/fuzz), even on a loaded machine. 1 s of CPU (a timer, reader_child.cpp)
+// still reads a 64 KiB input (the target's largest) many times over in this build, and an
+// endless loop in kerf's soup code is still caught at it with its stack. With 3 s (RLIMIT_CPU,
+// whole seconds, so 3 to 4 s), the inputs that reach the limit took 70 s of every 100 s of a
+// campaign, and it ran 10 inputs/s; at 1 s, 26/s from the same corpus (docs/fuzzing.md).
 kerf::formats::ChildLimits child_limits() {
   kerf::formats::ChildLimits limits;
-  limits.cpu_seconds = 3;
+  limits.cpu_seconds = 1.0;
   limits.wall_seconds = 5;
   return limits;
 }

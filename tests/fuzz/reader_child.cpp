@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -103,6 +104,38 @@ bool wait_for(pid_t pid, int& status, double seconds) {
   }
 }
 
+// The per-input CPU limit as a timer on the child's CPU clock, so that it can be a fraction
+// of a second: RLIMIT_CPU counts whole seconds, and its rounding up gave each input between
+// limits.cpu_seconds and one second more. At the timer the child gets SIGXCPU, as at
+// RLIMIT_CPU, and prints where it was (child_report.hpp).
+class CpuTimer {
+ public:
+  CpuTimer() {
+    sigevent at{};
+    at.sigev_notify = SIGEV_SIGNAL;
+    at.sigev_signo = SIGXCPU;
+    ok_ = ::timer_create(CLOCK_PROCESS_CPUTIME_ID, &at, &id_) == 0;
+  }
+  ~CpuTimer() {
+    if (ok_) ::timer_delete(id_);
+  }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+  // Fires `seconds` of CPU time from now; 0 disarms.
+  void arm(double seconds) {
+    if (!ok_) return;
+    itimerspec when{};
+    when.it_value.tv_sec = static_cast<time_t>(seconds);
+    when.it_value.tv_nsec = static_cast<long>((seconds - std::floor(seconds)) * 1e9);
+    (void)::timer_settime(id_, 0, &when, nullptr);
+  }
+
+ private:
+  timer_t id_{};
+  bool ok_ = false;
+};
+
 size_t address_space_bytes() {
   std::ifstream statm("/proc/self/statm");
   size_t pages = 0;
@@ -133,15 +166,19 @@ void ReaderChild::child_main(int in, int out) const {
   (void)::setrlimit(RLIMIT_CORE, &no_core);
   if (limits_.memory_bytes > 0) set_soft_limit(RLIMIT_AS, static_cast<rlim_t>(address_space_bytes() + limits_.memory_bytes));
   prepare_();
+  CpuTimer timer;
   bool unused = false;
   for (std::string input; receive(in, input, nullptr, unused);) {
-    set_soft_limit(RLIMIT_CPU, static_cast<rlim_t>(std::ceil(cpu_seconds_used() + limits_.cpu_seconds)));
+    // RLIMIT_CPU a second past the timer: the limit still holds should the timer fail.
+    set_soft_limit(RLIMIT_CPU, static_cast<rlim_t>(std::ceil(cpu_seconds_used() + limits_.cpu_seconds + 1.0)));
+    timer.arm(limits_.cpu_seconds);
     std::string result;
     try {
       result = work_(input);
     } catch (const std::bad_alloc&) {
       ::_exit(kExitOutOfMemory);
     }
+    timer.arm(0.0);
     if (!send(out, result)) break;
   }
   ::_exit(0);
