@@ -1,6 +1,6 @@
 # CGAL stays in its own target, linked PRIVATE; none of its headers reach a public header.
 kerf_library(kerf_geometry_cgal
-  SOURCES cgal/crossings.cpp cgal/segment_tree.cpp cgal/polygon_union.cpp cgal/winding.cpp cgal/winding_nested.cpp cgal/contacts.cpp
+  SOURCES cgal/crossings.cpp cgal/segment_tree.cpp cgal/polygon_union.cpp cgal/winding.cpp cgal/winding_nested.cpp cgal/contacts.cpp cgal/overlaps.cpp
   PRIVATE_DEPS CGAL::CGAL)
 
 kerf_library(kerf_geometry

@@ -9,6 +9,7 @@
 #include <limits>
 #include <unordered_set>
 
+#include "geometry/cgal/overlaps.hpp"
 #include "geometry/cgal/winding.hpp"
 #include "geometry/cgal/winding_nested.hpp"
 
@@ -71,16 +72,23 @@ template <class Kind>
 std::vector<WindingLoop> boundary(const std::vector<Polyline>& rings, WindingRule rule) {
   using Point2 = typename Kind::Base::Point_2;
   using Arrangement = CGAL::Arrangement_2<typename Kind::Traits, CGAL::Arr_face_extended_dcel<typename Kind::Traits, int>>;
-  std::vector<typename Kind::Input> curves;
+  std::vector<LineEdge> edges;
   for (size_t r = 0; r < rings.size(); ++r) {
     const Polyline& ring = rings[r];
     for (size_t i = 0; i < ring.size(); ++i) {
       const Point a = ring[i], b = ring[(i + 1) % ring.size()];
       if (a == b) continue;
       const bool rightward = a.x < b.x || (a.x == b.x && a.y < b.y);
-      curves.emplace_back(typename Kind::BaseInput(Point2(a.x, a.y), Point2(b.x, b.y)),
-                          EdgeData{rightward ? 1 : -1, static_cast<int>(r)});
+      edges.push_back({rightward ? a : b, rightward ? b : a, rightward ? 1 : -1, static_cast<int>(r)});
     }
+  }
+  // Overlaps merged before the sweep, which merges them at a cost cubic in their number (overlaps.hpp).
+  std::vector<typename Kind::Input> curves;
+  // Each segment as its ring runs (delta -1: from b to a): to_double of a crossing point gives
+  // the lazy kernel's approximation, which depends on the operands' order.
+  for (const LineEdge& e : merge_overlaps(edges)) {
+    const Point from = e.delta < 0 ? e.b : e.a, to = e.delta < 0 ? e.a : e.b;
+    curves.emplace_back(typename Kind::BaseInput(Point2(from.x, from.y), Point2(to.x, to.y)), EdgeData{e.delta, e.ring});
   }
   Arrangement arr;
   Kind::insert(arr, curves.begin(), curves.end());
