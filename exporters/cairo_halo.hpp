@@ -1,8 +1,9 @@
 // Internal to kerf_exporter_cairo: the white halo round a label's glyphs (cairo_text.hpp).
-// On a PDF page each glyph's halo is drawn once, into a Form XObject that every later use of
-// that glyph at that font and size paints again: a glyph outline stroked as a path is written,
+// On a PDF page each label's halo is drawn once per font and size, into a Form XObject that
+// every later use of that label paints again: a glyph outline stroked as a path is written,
 // compressed and parsed on every page otherwise (the sheet's 257-page report carried 5 MB of
-// halo outlines). Elsewhere (SVG, PNG) the halo is the string's outline stroked, as before.
+// halo outlines), and a form per glyph cost a paint per glyph. Elsewhere (SVG, PNG) the halo
+// is the string's outline stroked, as before.
 #pragma once
 
 #include <cairo.h>
