@@ -69,6 +69,15 @@ void pilot_holes(std::ostream& m, const std::string& stem, const planner::Plan& 
          "(a smaller Rmin or a drill can)";
 }
 
+// The planner's first warnings; a sheet of many small parts can give hundreds (one per loop
+// with no room to turn), and every one is in S.plan.json.
+void plan_warnings(std::ostream& m, const std::string& stem, const planner::Plan& plan) {
+  constexpr size_t kShown = 10;  // a screenful beside the stretches above
+  for (size_t i = 0; i < std::min(kShown, plan.warnings.size()); ++i) m << "\n  warning: " << plan.warnings[i];
+  if (plan.warnings.size() > kShown)
+    m << "\n  ... and " << plan.warnings.size() - kShown << " more warnings in " << stem << ".plan.json";
+}
+
 }  // namespace
 
 std::string plan_summary(const std::string& input, const std::string& stem, const pipeline::Result& result,
@@ -78,7 +87,7 @@ std::string plan_summary(const std::string& input, const std::string& stem, cons
   unreachable(m, stem, result.plan);
   pilot_holes(m, stem, result.plan);
   for (const auto& w : result.drawing.warnings) m << "\n  warning: " << w;
-  for (const auto& w : result.plan.warnings) m << "\n  warning: " << w;
+  plan_warnings(m, stem, result.plan);
   return m.str();
 }
 

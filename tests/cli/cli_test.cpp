@@ -106,6 +106,26 @@ TEST(Cli, PlanStatusesAndOutputs) {
   EXPECT_FALSE(fs::exists(out / "open_chain.traj.csv"));
 }
 
+// A plate of many holes too small to turn in: the first ten warnings are printed, the rest
+// counted, and every one is in plan.json.
+TEST(Cli, ManyWarningsArePrintedTenAndCounted) {
+  const fs::path out = fresh_dir("warnings");
+  std::ofstream svg(out / "holes.svg");
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400mm\" height=\"100mm\" viewBox=\"0 0 400 100\">"
+         "<path fill-rule=\"evenodd\" d=\"M 0 0 H 400 V 100 H 0 Z";
+  for (int i = 0; i < 15; ++i) svg << " M " << 20 + 25 * i << " 50 h 3 v 3 h -3 Z";
+  svg << "\"/></svg>";
+  svg.close();
+  const auto r = run_kerf("plan --formats json " + (out / "holes.svg").string() + " -o " + out.string());
+  const auto j = nlohmann::json::parse(slurp(out / "holes.plan.json"));
+  const size_t warnings = j["warnings"].size();
+  ASSERT_GT(warnings, 10u) << r.out;
+  size_t printed = 0;
+  for (size_t at = 0; (at = r.out.find("\n  warning: loop", at)) != std::string::npos; ++at) ++printed;
+  EXPECT_EQ(printed, 10u) << r.out;
+  EXPECT_NE(r.out.find("... and " + std::to_string(warnings - 10) + " more warnings in "), std::string::npos) << r.out;
+}
+
 TEST(Cli, FailedPlanNeverClobbersEarlierOutput) {
   const fs::path out = fresh_dir("clobber");
   // An earlier good result under the stem of a file that is now bad.
