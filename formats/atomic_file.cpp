@@ -143,10 +143,4 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   file.commit();
 }
 
-void write_file_atomically(const std::string& path, const std::function<void(const ByteSink&)>& produce) {
-  PendingFile file(path);
-  produce([&file](std::string_view bytes) { file.write(bytes); });
-  file.commit();
-}
-
 }  // namespace kerf::formats

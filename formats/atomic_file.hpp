@@ -11,7 +11,6 @@
 #include <sys/types.h>
 
 #include <chrono>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,13 +54,6 @@ class PendingFile {
 
 // Throws WriteError (the target untouched) when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
-
-// The same for a file made in pieces, so that a large one is never whole in memory:
-// `produce` hands its bytes to the sink it is given, in order, and the file is renamed into
-// place when it returns. Throws WriteError as above; an exception from `produce` leaves the
-// target untouched too (the temporary is removed) and goes on to the caller.
-using ByteSink = std::function<void(std::string_view)>;
-void write_file_atomically(const std::string& path, const std::function<void(const ByteSink&)>& produce);
 
 // How long a dead writer's temporary file must have stayed unchanged before it is removed:
 // a file written to in the last seconds may belong to a live writer whose PID this process

@@ -85,24 +85,27 @@ TEST_F(StaleTemporaries, TheFirstWriteIntoAFolderRemovesThem) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
-// A file made in pieces (the trajectory writer's way) is the pieces in order; a producer that
-// throws leaves the old file as it was and no temporary behind.
-TEST_F(StaleTemporaries, PiecesAreWrittenInOrderAndAFailedProducerTouchesNothing) {
+// A file made in pieces (the trajectory writer's way) is the pieces in order; a writer that
+// throws part way leaves the old file as it was and no temporary behind.
+TEST_F(StaleTemporaries, PiecesAreWrittenInOrderAndAFailedWriterTouchesNothing) {
   const std::string path = (dir_ / "traj.csv").string();
-  write_file_atomically(path, [](const ByteSink& sink) {
-    for (int i = 0; i < 3; ++i) sink("piece " + std::to_string(i) + "\n");
-  });
+  {
+    PendingFile file(path);
+    for (int i = 0; i < 3; ++i) file.write("piece " + std::to_string(i) + "\n");
+    file.commit();
+  }
   auto text = [&] {
     std::ifstream in(path);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   EXPECT_EQ(text(), "piece 0\npiece 1\npiece 2\n");
-  EXPECT_THROW(write_file_atomically(path,
-                                     [](const ByteSink& sink) {
-                                       sink("half a file");
-                                       throw std::invalid_argument("a row that cannot be written");
-                                     }),
-               std::invalid_argument);
+  EXPECT_THROW(
+      {
+        PendingFile file(path);
+        file.write("half a file");
+        throw std::invalid_argument("a row that cannot be written");
+      },
+      std::invalid_argument);
   EXPECT_EQ(text(), "piece 0\npiece 1\npiece 2\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
