@@ -46,4 +46,25 @@ void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a
   cairo_show_text(cr, s.c_str());
 }
 
+void GlyphRun::add(double x, double y, const std::string& s, Align a) {
+  cairo_scaled_font_t* font = cairo_get_scaled_font(cr_);
+  cairo_glyph_t* glyphs = nullptr;
+  int count = 0;
+  if (cairo_scaled_font_text_to_glyphs(font, 0.0, y, s.c_str(), -1, &glyphs, &count, nullptr, nullptr, nullptr) !=
+      CAIRO_STATUS_SUCCESS)
+    return;
+  cairo_text_extents_t e;
+  cairo_scaled_font_glyph_extents(font, glyphs, count, &e);
+  const double start = aligned_x(x, e.x_advance, a);
+  for (int i = 0; i < count; ++i) glyphs_.push_back({glyphs[i].index, glyphs[i].x + start, glyphs[i].y});
+  cairo_glyph_free(glyphs);
+}
+
+void GlyphRun::show(Rgb c) {
+  if (glyphs_.empty()) return;
+  colour(cr_, c);
+  cairo_show_glyphs(cr_, glyphs_.data(), static_cast<int>(glyphs_.size()));
+  glyphs_.clear();
+}
+
 }  // namespace kerf::exporters::typeset

@@ -6,6 +6,7 @@
 #include <cairo.h>
 
 #include <string>
+#include <vector>
 
 #include "exporters/palette.hpp"
 
@@ -25,5 +26,20 @@ double text_width(cairo_t* cr, const std::string& s);  // pt at the current font
 double text(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left);
 // Text over the drawing, with a white halo so it reads over any line.
 void label(cairo_t* cr, double x, double y, const std::string& s, Rgb c, Align a = Align::Left);
+
+// Many strings in one font and colour drawn as one run of glyphs: what text() draws for each,
+// in one Cairo call instead of a call (and a text object in a PDF) per string. Use: add() each
+// string at the font it is to be set in (the current font when added), then show().
+// The sheet's 190 pages of tables set 68 000 cells this way, a row to a run.
+class GlyphRun {
+ public:
+  explicit GlyphRun(cairo_t* cr) : cr_(cr) {}
+  void add(double x, double y, const std::string& s, Align a = Align::Left);
+  void show(Rgb c);  // draws what was added and empties the run
+
+ private:
+  cairo_t* cr_;
+  std::vector<cairo_glyph_t> glyphs_;
+};
 
 }  // namespace kerf::exporters::typeset

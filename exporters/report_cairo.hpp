@@ -15,6 +15,7 @@ namespace kerf::exporters::detail {
 
 using typeset::Align;  // exporters/cairo_text.hpp: the diff plot sets type the same way
 using typeset::colour;
+using typeset::GlyphRun;
 using typeset::font;
 using typeset::label;
 using typeset::text;

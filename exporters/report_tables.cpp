@@ -54,7 +54,8 @@ class Table {
     }
     stripe_ = !stripe_;
     double x = kMargin;
-    font(cr_, 7.5);
+    font(cr_, 7.5);  // again: a new page's header set its own
+    GlyphRun run(cr_);  // the row's cells, one Cairo call (and one PDF text object)
     for (size_t i = 0; i < lines.size(); ++i) {
       double cx = x + 3.0;
       if (i == 0 && swatch) {
@@ -65,11 +66,12 @@ class Table {
       }
       for (size_t k = 0; k < lines[i].size(); ++k) {
         const double ty = y_ + 8.5 + 9.0 * static_cast<double>(k);
-        if (cols_[i].align == Align::Right) text(cr_, x + cols_[i].width - 3.0, ty, lines[i][k], c, Align::Right);
-        else text(cr_, cx, ty, lines[i][k], c);
+        if (cols_[i].align == Align::Right) run.add(x + cols_[i].width - 3.0, ty, lines[i][k], Align::Right);
+        else run.add(cx, ty, lines[i][k]);
       }
       x += cols_[i].width;
     }
+    run.show(c);
     y_ += h;
   }
 
@@ -104,11 +106,13 @@ class Table {
   void header() {
     font(cr_, 7.5, true);
     double x = kMargin;
+    GlyphRun run(cr_);
     for (const auto& c : cols_) {
-      if (c.align == Align::Right) text(cr_, x + c.width - 3.0, y_ + 8.0, c.title, kBlack, Align::Right);
-      else text(cr_, x + 3.0, y_ + 8.0, c.title, kBlack);
+      if (c.align == Align::Right) run.add(x + c.width - 3.0, y_ + 8.0, c.title, Align::Right);
+      else run.add(x + 3.0, y_ + 8.0, c.title);
       x += c.width;
     }
+    run.show(kBlack);
     y_ += 11.0;
     cairo_move_to(cr_, kMargin, y_);
     cairo_line_to(cr_, kMargin + total_width(), y_);
