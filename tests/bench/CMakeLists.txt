@@ -2,7 +2,8 @@
 # to KERF_BENCH_SOURCES.
 set(KERF_BENCH_SOURCES
   dubins_bench.cpp
-  planner_bench.cpp)
+  planner_bench.cpp
+  region_bench.cpp)
 
 # Drawings of five kinds at any size (shapes.hpp), for the planner and reader benchmarks.
 kerf_library(kerf_bench_shapes SOURCES shapes.cpp shape_files.cpp
