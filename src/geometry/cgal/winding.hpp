@@ -20,8 +20,10 @@ enum class WindingRule {
 };
 
 // Every boundary loop of the region, with the region on its left (outer boundaries
-// counter-clockwise, holes clockwise). Vertices are the rings' own vertices plus the exact
-// crossing points rounded to double; collinear vertices are kept. Edges where the region is
+// counter-clockwise, holes clockwise). Vertices are the rings' own vertices plus the crossing
+// points, within a few units in the last place: the double is the lazy kernel's interval, not
+// its exact value rounded, so the order of a segment's ends can change its last digit (the
+// arrangement takes each edge as its ring runs, winding.cpp). Collinear vertices are kept. Edges where the region is
 // on both sides or on neither (spikes, overlapping edges that cancel) vanish. Where the region
 // touches itself at a point, that vertex appears in two loops (or twice in one).
 //
