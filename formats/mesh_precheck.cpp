@@ -235,7 +235,9 @@ void check_3mf(const std::string& name, const std::string& head) {
 
 void check(const std::string& name, const std::string& head, uint64_t size, const std::string& hint) {
   if (size == 0) throw InputError(name, "", "the file is empty");
-  const size_t magic = ply_magic_at(head);
+  // Only a .ply gets the magic after a line end: another extension picks its own importer,
+  // and a line "ply" in an OBJ, say, is not a PLY header.
+  const size_t magic = hint == "ply" ? ply_magic_at(head) : 0;
   const std::string after = head.substr(magic, 8);
   if (is_ply(after) || (hint == "ply" && starts_like_ply(after)))
     HeaderCheck(name, head, size, magic == 0 ? 1 : 2).run();

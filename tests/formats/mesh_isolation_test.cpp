@@ -114,6 +114,7 @@ TEST(PlyCheck, ChecksAHeaderAfterOneLineEndAsAssimpReadsIt) {
               "PLY header: the header has no end_header line (the file is truncated)");
   }
   EXPECT_EQ(ply_reason("\n\n" + kHead.substr(0, 40)), "passed");  // assimp refuses the magic itself
+  EXPECT_NO_THROW(check_mesh_bytes("m.obj", "\n" + kHead.substr(0, 40), "obj"));  // not a .ply
 }
 
 TEST(PlyCheck, RefusesBinaryCountsTheDataCannotHold) {
