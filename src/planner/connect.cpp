@@ -26,14 +26,16 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
     if (known->searched_below >= limit) return std::nullopt;
   }
   const double skip_below = known ? known->searched_below : 0.0;
-  // Each word's geometry is built only when it is tested.
+  // Each word's geometry is built only when it is tested, all from one sincos of a's heading.
+  std::optional<TrigPose> start;
   for (const DubinsSolution& s : dubins_solutions_by_length(a, b, ctx.rmin)) {
     if (s.length >= limit) {
       if (known) known->searched_below = limit;
       return std::nullopt;
     }
     if (s.length < skip_below) continue;  // tested before: it left the waste
-    DubinsPath p = dubins_build(a, ctx.rmin, s);
+    if (!start) start.emplace(a);
+    DubinsPath p = dubins_build(*start, ctx.rmin, s);
     if (ctx.waste->path_in_waste(p)) {
       if (known) {
         known->found = true;
@@ -46,10 +48,14 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
   return std::nullopt;
 }
 
+// Below no limit (no candidate of the search found yet) the lower bound turns nothing away:
+// Dubins lengths between finite poses are finite. It is not computed then.
 Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const ConnectContext& ctx,
                     double limit, LinkKind kind) {
   Connection c;
-  if (shortest_dubins_length(from, via, ctx.rmin) + shortest_dubins_length(via, to, ctx.rmin) >= limit) return c;
+  if (limit < INFINITY &&
+      shortest_dubins_length(from, via, ctx.rmin) + shortest_dubins_length(via, to, ctx.rmin) >= limit)
+    return c;
   auto first = best_in_waste(from, via, ctx, limit);
   if (!first) return c;
   auto second = best_in_waste(via, to, ctx, limit - first->length);

@@ -341,10 +341,12 @@ double curvature(const DubinsSegment& segment) {
   return 0.0;
 }
 
-Pose pose_at(const DubinsSegment& segment, double u) {
+namespace {
+
+// pose_at(segment, u) with the sine and cosine of segment.start.theta given: the same pose.
+Pose pose_on(const DubinsSegment& segment, double u, double s0, double c0) {
   u = std::clamp(u, 0.0, segment.length);
   const Pose& s = segment.start;
-  const double s0 = std::sin(s.theta), c0 = std::cos(s.theta);
   if (segment.kind == SegmentKind::Straight) return {s.p + u * Point{c0, s0}, s.theta};
   // A fraction of the sweep, so that u == length gives exactly the stored end.
   const double a = u == segment.length ? segment.sweep : segment.sweep * (u / segment.length);
@@ -353,6 +355,12 @@ Pose pose_at(const DubinsSegment& segment, double u) {
   const double sigma = segment.kind == SegmentKind::Left ? 1.0 : -1.0;
   return {s.p + arc_offset(sigma, segment.radius, s0, c0, std::sin(theta), std::cos(theta)),
           theta};
+}
+
+}  // namespace
+
+Pose pose_at(const DubinsSegment& segment, double u) {
+  return pose_on(segment, u, std::sin(segment.start.theta), std::cos(segment.start.theta));
 }
 
 std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord word) {
@@ -424,6 +432,11 @@ DubinsSolutions dubins_solutions_within_turn(const TrigPose& from, const TrigPos
 DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution) {
   const Tpq w{solution.normalized[0], solution.normalized[1], solution.normalized[2], true};
   return build(from, rho, solution.word, w, std::sin(from.theta), std::cos(from.theta));
+}
+
+DubinsPath dubins_build(const TrigPose& from, double rho, const DubinsSolution& solution) {
+  const Tpq w{solution.normalized[0], solution.normalized[1], solution.normalized[2], true};
+  return build(from.pose, rho, solution.word, w, from.sn, from.cs);
 }
 
 DubinsPath shortest_dubins(Pose from, Pose to, double rho) {
@@ -511,7 +524,14 @@ Pose PathSamples::pose(std::size_t i) const {
   const DubinsSegment& seg = path_.segments[pc.seg];
   const std::size_t k = i - pc.first + 1;
   if (k == pc.n) return seg.end;
-  return pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(pc.n)));
+  // The start heading's sine and cosine once per segment, not once per pose: half the
+  // sincos of an arc's samples, all of a straight's (sincos was 12 % of the noisy blob's plan).
+  if (!pc.trig_known) {
+    pc.sn = std::sin(seg.start.theta);
+    pc.cs = std::cos(seg.start.theta);
+    pc.trig_known = true;
+  }
+  return pose_on(seg, seg.length * (static_cast<double>(k) / static_cast<double>(pc.n)), pc.sn, pc.cs);
 }
 
 double PathSamples::arc(std::size_t i) const {

@@ -93,6 +93,10 @@ struct DubinsSolutions {
 DubinsSolutions dubins_solutions_by_length(Pose from, Pose to, double rho);
 // The path of one solution from `from`: the same path all_dubins_paths builds for that word.
 DubinsPath dubins_build(Pose from, double rho, const DubinsSolution& solution);
+struct TrigPose;
+// The same path, from a pose whose heading's sine and cosine are known (several words from one
+// pose cost one sincos).
+DubinsPath dubins_build(const TrigPose& from, double rho, const DubinsSolution& solution);
 
 // A pose with its heading's sine and cosine, for callers that pair the same poses many times.
 struct TrigPose {
@@ -144,6 +148,8 @@ class PathSamples {
   struct Piece {
     std::size_t seg = 0, first = 0, n = 0;  // poses first..first+n-1 are k = 1..n of n pieces
     double start_arc = 0.0;
+    mutable bool trig_known = false;  // sn, cs: sin and cos of the segment's start heading
+    mutable double sn = 0.0, cs = 1.0;
   };
   const Piece& piece_of(std::size_t i) const;
   const DubinsPath& path_;

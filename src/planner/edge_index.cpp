@@ -172,7 +172,13 @@ NearestSegment EdgeIndex::nearest(Point q) const {
 
 std::vector<size_t> EdgeIndex::intersected(Point a, Point b) const {
   std::vector<size_t> out;
-  if (empty()) return out;
+  intersected(a, b, out);
+  return out;
+}
+
+void EdgeIndex::intersected(Point a, Point b, std::vector<size_t>& out) const {
+  out.clear();
+  if (empty()) return;
   // As SegmentTree: a degenerate query is a segment a hair long.
   const Point b2 = a == b ? a + Point{1e-9, 0} : b;
   const K::Segment_3 query(lift(a), lift(b2));
@@ -203,7 +209,6 @@ std::vector<size_t> EdgeIndex::intersected(Point a, Point b) const {
       if (do_intersect(query, K::Segment_3(lift(it.a), lift(it.b)))) out.push_back(it.index);
     }
   }
-  return out;
 }
 
 }  // namespace kerf::planner

@@ -25,6 +25,8 @@ class EdgeIndex {
   // Indices of the segments that the closed segment [a, b] meets (touching counts), in no
   // particular order.
   std::vector<size_t> intersected(geometry::Point a, geometry::Point b) const;
+  // The same indices, in the same order, into `out` (cleared first): no allocation per query.
+  void intersected(geometry::Point a, geometry::Point b, std::vector<size_t>& out) const;
 
  private:
   // An inner node holds both children's boxes, in floats rounded outwards (a box that only

@@ -54,8 +54,10 @@ double WasteMap::exact_depth(Point q) const {
   auto left_of = [&](const Segment& e) { return geometry::cross(e.b - e.a, q - e.a) > 0; };
   const double eps = 1e-12 * (1.0 + geometry::norm(s.b - s.a));
   bool inside;
-  if (geometry::distance(hit.point, s.a) <= eps || geometry::distance(hit.point, s.b) <= eps) {
-    const bool at_start = geometry::distance(hit.point, s.a) <= geometry::distance(hit.point, s.b);
+  // Each distance once (they were taken again to tell the ends apart): the same doubles.
+  const double to_a = geometry::distance(hit.point, s.a), to_b = geometry::distance(hit.point, s.b);
+  if (to_a <= eps || to_b <= eps) {
+    const bool at_start = to_a <= to_b;
     const Segment& in = at_start ? segs[edges_[hit.index].prev] : s;
     const Segment& out = at_start ? s : segs[edges_[hit.index].next];
     const bool convex = geometry::cross(in.b - in.a, out.b - out.a) > 0;
@@ -99,10 +101,13 @@ WasteMap::SegmentTest WasteMap::test_segment(Point a, Point b, bool an_end_in_wa
   // decides. Contacts closer than tol to an end do not split (paths start and end on L).
   const Point d = b - a;
   const double len2 = geometry::dot(d, d);
-  const std::vector<size_t> met = tree_->intersected(a, b);
+  // Both lists in buffers kept between calls: no allocation per chord.
+  std::vector<size_t>& met = met_;
+  tree_->intersected(a, b, met);
   // No edge met (touching counts): one piece, on the side of its ends.
   if (met.empty() && an_end_in_waste) return {true, true};
-  std::vector<double> cuts{0.0, 1.0};
+  std::vector<double>& cuts = cuts_;
+  cuts.assign({0.0, 1.0});
   if (len2 > 0) {
     for (size_t k : met) {
       const Segment& e = tree_->segments()[k];
@@ -250,6 +255,32 @@ std::vector<size_t> middle_out(size_t n) {
   return order;
 }
 
+// The first k in [i, end) for which within(k) is false (end if none), for a `within` that
+// holds up to some k and not after: arc lengths never decrease along a path's samples (each
+// segment's start is the sum of the lengths before it, the very double its last sample has),
+// so arc(k) - base < slack is such a test. Steps of 1, 2, 4, ... then halving: a disc that
+// holds a few hundred samples costs a few dozen arc lengths, not all of them.
+template <class Within>
+size_t first_beyond(size_t i, size_t end, Within within) {
+  size_t lo = i, hi = end;  // within(k) for every k < lo; not within(hi) unless hi == end
+  for (size_t step = 1; lo < end; step *= 2) {
+    const size_t k = std::min(lo + step - 1, end - 1);
+    if (!within(k)) {
+      hi = k;
+      break;
+    }
+    lo = k + 1;
+  }
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (within(mid))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
 // The fine test of path_in_waste over poses first..end-1 (the chords between them): add()
 // for every pose, but the poses that the disc holding the last one surely holds by their
 // arc length (a chord is never longer than its arc) are skipped without being made, and the
@@ -258,8 +289,7 @@ bool chords_in_waste(const PathSamples& ps, ChordRun& run, size_t first, size_t 
   for (size_t i = first; i < end;) {
     if (const double slack = run.slack(); i > first && slack > 0) {
       const double base = ps.arc(i - 1);
-      size_t j = i;
-      while (j < end && ps.arc(j) - base < slack) ++j;
+      const size_t j = first_beyond(i, end, [&](size_t k) { return ps.arc(k) - base < slack; });
       if (j > i) {
         run.absorb(ps.pose(j - 1).p);
         i = j;
@@ -312,13 +342,8 @@ constexpr size_t kCachedOrders = 256;
 
 template <class Probes>
 bool WasteMap::probes_in_waste(const Probes& probes) const {
-  struct Disc {
-    Point c;
-    double r;
-    double s;     // arc length of c along the path (PathProbes)
-    double sure;  // r less the skip margin
-  };
-  std::vector<Disc> discs;
+  std::vector<Disc>& discs = discs_;  // kept between calls: no allocation per path
+  discs.clear();
   auto add_disc = [&](Point c, double r, double s) {
     discs.push_back({c, r, s, sure_radius(c, r)});
   };

@@ -67,6 +67,16 @@ class WasteMap {
   std::vector<Edge> edges_;
   double tol_;
   mutable std::vector<std::vector<size_t>> middle_out_;  // probe orders by count, made once
+  // Scratch of probes_in_waste and test_segment, kept so that a probe allocates nothing.
+  struct Disc {
+    geometry::Point c;
+    double r;
+    double s;     // arc length of c along the path (PathProbes)
+    double sure;  // r less the skip margin
+  };
+  mutable std::vector<Disc> discs_;
+  mutable std::vector<size_t> met_;
+  mutable std::vector<double> cuts_;
 };
 
 }  // namespace kerf::planner

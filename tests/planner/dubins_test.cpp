@@ -251,10 +251,17 @@ TEST(Dubins, SolutionsAreTheBuiltPathsSortedByLength) {
       for (const DubinsSegment& seg : all[k].segments) turn += std::abs(seg.sweep);
       ASSERT_EQ(s.turn, turn);
       const DubinsPath built = dubins_build(q.from, q.rho, s);
+      // From the start's sine and cosine, as the link search builds its words: the same path.
+      const DubinsPath from_trig = dubins_build(TrigPose(q.from), q.rho, s);
       ASSERT_EQ(built.length, all[k].length);
+      ASSERT_EQ(from_trig.length, all[k].length);
       for (int i = 0; i < 3; ++i) {
         ASSERT_EQ(built.segments[i].end.p, all[k].segments[i].end.p);
         ASSERT_EQ(built.segments[i].end.theta, all[k].segments[i].end.theta);
+        ASSERT_EQ(from_trig.segments[i].start.p, all[k].segments[i].start.p);
+        ASSERT_EQ(from_trig.segments[i].end.p, all[k].segments[i].end.p);
+        ASSERT_EQ(from_trig.segments[i].end.theta, all[k].segments[i].end.theta);
+        ASSERT_EQ(from_trig.segments[i].centre, all[k].segments[i].centre);
       }
     }
   }
@@ -378,6 +385,30 @@ TEST(Dubins, PathSamplesAreSampleByIndex) {
         ASSERT_LE(arc, lazy.arc(k) + 1e-9 * (1.0 + p.length));  // chords are no longer than arcs
       }
       ASSERT_NEAR(lazy.arc(all.size() - 1), p.length, 1e-9 * (1.0 + p.length));
+    }
+}
+
+// PathSamples keeps each segment's start sine and cosine once a pose of it is made: poses
+// asked for in any order, and from paths whose segments start at other headings, are still
+// sample()'s. Arc lengths never decrease, which the waste test's search for the last sample
+// a disc holds relies on (waste_map.cpp, first_beyond).
+TEST(Dubins, PathSamplesInAnyOrderAreSampleAndTheirArcsNeverDecrease) {
+  std::mt19937_64 rng(17);
+  std::size_t paths = 0;
+  for (const Query& q : random_queries(300, 19))
+    for (const double tol : {0.002 * q.rho, 0.05 * q.rho, static_cast<double>(INFINITY)}) {
+      const DubinsPath p = shortest_dubins(q.from, q.to, q.rho);
+      const std::vector<Pose> all = sample(p, 0.1 * q.rho, tol);
+      const PathSamples lazy(p, 0.1 * q.rho, tol);
+      ASSERT_EQ(lazy.size(), all.size());
+      std::vector<std::size_t> order(all.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = order.size() - 1 - k;  // last segment first
+      if (++paths % 2 == 0) std::shuffle(order.begin(), order.end(), rng);
+      for (const std::size_t k : order) {
+        ASSERT_EQ(lazy.pose(k).p, all[k].p) << k;
+        ASSERT_EQ(lazy.pose(k).theta, all[k].theta) << k;
+      }
+      for (std::size_t k = 1; k < all.size(); ++k) ASSERT_LE(lazy.arc(k - 1), lazy.arc(k)) << k;
     }
 }
 

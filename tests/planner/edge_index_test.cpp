@@ -45,6 +45,7 @@ TEST(EdgeIndex, AnswersAsTheSegmentTree) {
   ASSERT_FALSE(index.empty());
   std::uniform_real_distribution<double> x(-60.0, 900.0), y(-60.0, 260.0), step(-80.0, 80.0);
   int same_segment = 0, crossing = 0;
+  std::vector<size_t> buffer{7, 7, 7};  // not empty: intersected(a, b, out) clears it
   for (int k = 0; k < 20000; ++k) {
     // Grid points too: on vertices, edges and the lines through them, where ties and
     // touching contacts are.
@@ -58,6 +59,9 @@ TEST(EdgeIndex, AnswersAsTheSegmentTree) {
     }
     const Point r = on_grid ? Point{std::round(2 * (q.x + step(rng))) / 2, q.y} : q + Point{step(rng), step(rng)};
     std::vector<size_t> want = tree.intersected(q, r), got = index.intersected(q, r);
+    // Into a buffer kept from the last query (the waste map's chords): the same list.
+    index.intersected(q, r, buffer);
+    ASSERT_EQ(buffer, got);
     std::sort(want.begin(), want.end());
     std::sort(got.begin(), got.end());
     ASSERT_EQ(want, got) << q.x << ", " << q.y << " to " << r.x << ", " << r.y;
