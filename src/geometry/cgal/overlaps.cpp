@@ -44,7 +44,10 @@ class Sets {
   std::vector<size_t> parent_;
 };
 
-// Sets of overlapping edges, by union over the pairs CGAL's box intersection proposes.
+// Sets of overlapping edges, by union over the pairs CGAL's box intersection proposes. Its
+// cost is what this pass adds where no edges overlap: 0.16 s for the 235 000 edges of a
+// 115 000-vertex fuzz_svg input whose loops cross (a quarter of that read). Boxing edges by
+// direction band and its neighbour (parallel edges only) was tried and saved nothing there.
 Sets overlap_sets(const std::vector<LineEdge>& edges) {
   std::vector<Box> boxes;
   boxes.reserve(edges.size());
