@@ -3,12 +3,15 @@
 #include <cstdint>
 
 #include "formats/readers.hpp"
+#include "tests/fuzz/fuzz_budget.hpp"
 #include "tests/fuzz/memory_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const kerf::fuzz::MemoryFile file(data, size);
+  kerf::formats::ReadOptions options;
+  options.max_points = kerf::fuzz::kFuzzMaxPoints;
   try {
-    kerf::formats::read_dxf(file.path(), kerf::formats::ReadOptions{});
+    kerf::formats::read_dxf(file.path(), options);
   } catch (const kerf::formats::InputError&) {
   }
   return 0;
