@@ -9,6 +9,7 @@ kerf_library(kerf_planner
     waste_map.cpp
     closure.cpp
     sections.cpp
+    primitive_reach.cpp
     connect.cpp
     path_builder.cpp
     coverage.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "planner/primitive_reach.hpp"
 #include "planner/tuning.hpp"
 
 namespace kerf::planner {
@@ -13,10 +14,19 @@ using geometry::Point;
 using geometry::Pose;
 constexpr double kPi = std::numbers::pi;
 
+// The link's own end poses, looked at along the primitives (primitive_reach.hpp): a leg
+// that leaves the link's start, or arrives at its goal, is turned away by that segment.
+struct LinkEnds {
+  PrimitiveReach* start = nullptr;  // the leg leaves the link's start
+  PrimitiveReach* goal = nullptr;   // the leg arrives at the link's goal
+  bool leave(const DubinsSolution& s) const { return (start && start->leaves(s)) || (goal && goal->leaves(s)); }
+};
+
 // Shortest word that stays in waste, if any (shorter than `limit`). With a memo, the words
 // it already found leave the waste are not tested again, and a word found is rebuilt from
-// its solution: the same path, bit for bit.
-std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const ConnectContext& ctx,
+// its solution: the same path, bit for bit. Words whose end segments leave the waste at the
+// link's ends are turned away unbuilt, as the path test would turn them away.
+std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const ConnectContext& ctx, LinkEnds ends,
                                         double limit = INFINITY) {
   bool fresh = true;
   LegMemo::Entry* known = ctx.legs ? &ctx.legs->slot(a, b, fresh) : nullptr;
@@ -34,6 +44,7 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
       return std::nullopt;
     }
     if (s.length < skip_below) continue;  // tested before: it left the waste
+    if (ends.leave(s)) continue;
     if (!start) start.emplace(a);
     DubinsPath p = dubins_build(*start, ctx.rmin, s);
     if (ctx.waste->path_in_waste(p)) {
@@ -51,14 +62,14 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
 // Below no limit (no candidate of the search found yet) the lower bound turns nothing away:
 // Dubins lengths between finite poses are finite. It is not computed then.
 Connection two_legs(const Pose& from, const Pose& via, const Pose& to, const ConnectContext& ctx,
-                    double limit, LinkKind kind) {
+                    const LinkEnds& ends, double limit, LinkKind kind) {
   Connection c;
   if (limit < INFINITY &&
       shortest_dubins_length(from, via, ctx.rmin) + shortest_dubins_length(via, to, ctx.rmin) >= limit)
     return c;
-  auto first = best_in_waste(from, via, ctx, limit);
+  auto first = best_in_waste(from, via, ctx, {ends.start, nullptr}, limit);
   if (!first) return c;
-  auto second = best_in_waste(via, to, ctx, limit - first->length);
+  auto second = best_in_waste(via, to, ctx, {nullptr, ends.goal}, limit - first->length);
   if (!second) return c;
   c.ok = true;
   c.kind = kind;
@@ -78,7 +89,10 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
     c.kind = LinkKind::Direct;
     return c;
   }
-  if (auto p = best_in_waste(from, to, ctx)) {
+  PrimitiveReach leaving(*ctx.waste, from, ctx.rmin, PrimitiveReach::End::Start);
+  PrimitiveReach arriving(*ctx.waste, to, ctx.rmin, PrimitiveReach::End::Goal);
+  const LinkEnds ends{&leaving, &arriving};
+  if (auto p = best_in_waste(from, to, ctx, ends)) {
     c.ok = true;
     c.kind = LinkKind::Dubins;
     c.legs = {*p};
@@ -94,7 +108,7 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
     for (double side : {-1.0, 1.0}) {
       const Point n{side * std::sin(base.theta), -side * std::cos(base.theta)};
       const Pose mirror{base.p + (tuning::kMirrorRmin * ctx.rmin) * n, base.theta + kPi};
-      Connection cand = two_legs(from, mirror, to, ctx, limit, LinkKind::DoubleDubins);
+      Connection cand = two_legs(from, mirror, to, ctx, ends, limit, LinkKind::DoubleDubins);
       if (cand.ok && cand.length < limit) {
         best = cand;
         limit = cand.length;
@@ -113,7 +127,7 @@ Connection connect(const Pose& from, const Pose& to, const ConnectContext& ctx, 
     if (++tried > tuning::kMaxVias) break;
     for (int k = 0; k < tuning::kViaHeadings; ++k) {
       const Pose via{v, 2.0 * kPi * k / tuning::kViaHeadings};
-      Connection cand = two_legs(from, via, to, ctx, limit, LinkKind::Search);
+      Connection cand = two_legs(from, via, to, ctx, ends, limit, LinkKind::Search);
       if (cand.ok && cand.length < limit) {
         best = cand;
         limit = cand.length;

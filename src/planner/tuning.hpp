@@ -198,5 +198,15 @@ inline constexpr double kDiscChords = 1.0;
 // tested once, and the answer is whether all of them pass, in whatever order.
 // Pinned by: WasteMap.PathTestWithItsTailFirstAnswersAsTestingEveryChord, the byte-identical plans.
 inline constexpr double kTailFirstMm = 8.0;
+// Link words turned away by their end segments (primitive_reach.hpp): a segment that holds a
+// point deeper in material than this many waste_tol leaves the waste. A path that
+// path_in_waste passes is at most 1.5 tol deep (its chords at most tol, within tol/2 of the
+// arcs); 2 keeps a margin of tol/2 over that, far above the points' rounding.
+// Pinned by: PrimitiveReach.TurnsAwayOnlyWordsThatLeaveTheWaste, the byte-identical plans.
+inline constexpr double kReachDepthTols = 2.0;
+// The primitives are sampled this often (mm). Speed only: a finer step finds the point that
+// leaves sooner and turns more words away, at more depth probes per end pose.
+// Pinned by: PrimitiveReach.TurnsAwayOnlyWordsThatLeaveTheWaste, the byte-identical plans.
+inline constexpr double kReachStepMm = 1.0;
 
 }  // namespace kerf::planner::tuning

@@ -22,6 +22,9 @@ kerf_test(kerf_coverage_test SOURCES coverage_test.cpp DEPS kerf_planner)
 # WasteMap's shortcuts answer as the plain tests they replace.
 kerf_test(kerf_waste_map_test SOURCES waste_map_test.cpp DEPS kerf_planner)
 
+# Link words turned away by their end segments only when the path test turns them away.
+kerf_test(kerf_primitive_reach_test SOURCES primitive_reach_test.cpp DEPS kerf_planner)
+
 # The WasteMap's edge index answers as the CGAL segment tree it replaces.
 kerf_test(kerf_edge_index_test SOURCES edge_index_test.cpp DEPS kerf_planner kerf_geometry_cgal)
 
