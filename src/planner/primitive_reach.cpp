@@ -50,7 +50,8 @@ bool PrimitiveReach::leaves(const DubinsSolution& solution) {
 bool PrimitiveReach::leaves(SegmentKind kind, double length) {
   if (end_ == End::Goal) kind = reversed(kind);
   Ray& ray = rays_[static_cast<size_t>(kind)];
-  while (ray.out == INFINITY && ray.next <= length) {
+  const double span = std::min(length, tuning::kReachSpanMm);
+  while (ray.out == INFINITY && ray.next <= span) {
     const double u = ray.next;
     const WasteMap::DepthBounds d = waste_.depth_bounds(point_at(kind, u), level_);
     if (d.lo > level_) {

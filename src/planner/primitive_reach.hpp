@@ -11,8 +11,9 @@
 // the promise, and turning it away is right.
 //
 // Use: one PrimitiveReach per end pose of a link (a start, or a goal looked at backwards),
-// then leaves(solution) for each word before building it. Each primitive is sampled every
-// tuning::kReachStepMm, lazily, only as far as the longest segment asked about.
+// then leaves(solution) for each word before building it. Each primitive is sampled lazily,
+// only as far as the longest segment asked about, and no farther than tuning::kReachSpanMm:
+// the words it pays to turn away enter the material just after the pose.
 // Not here: the middle segment, or any test that a word stays in waste (WasteMap's).
 #pragma once
 
@@ -39,8 +40,8 @@ class PrimitiveReach {
 
  private:
   struct Ray {
-    double next = tuning::kReachStepMm;  // arc length of the next sample to take
-    double out = INFINITY;               // arc length of the first sample deeper than the level
+    double next = tuning::kReachFirstMm;  // arc length of the next sample to take
+    double out = INFINITY;                // arc length of the first sample deeper than the level
   };
   Point point_at(SegmentKind kind, double u) const;
 

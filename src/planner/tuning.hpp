@@ -204,9 +204,16 @@ inline constexpr double kTailFirstMm = 8.0;
 // arcs); 2 keeps a margin of tol/2 over that, far above the points' rounding.
 // Pinned by: PrimitiveReach.TurnsAwayOnlyWordsThatLeaveTheWaste, the byte-identical plans.
 inline constexpr double kReachDepthTols = 2.0;
-// The primitives are sampled this often (mm). Speed only: a finer step finds the point that
-// leaves sooner and turns more words away, at more depth probes per end pose.
+// The primitives are sampled at kReachFirstMm, then every kReachStepMm (or farther, where the
+// depth shows no deep point can be nearer), up to kReachSpanMm from the pose. Speed only: the
+// words worth turning away enter the material within a few mm of the pose, and sampling
+// farther costs more depth probes than it saves path tests. Instructions of `kerf plan
+// --formats json` (callgrind) against none turned away: noisy 10^5 3348 M -> 1946 M, wavy
+// (Rmin 20) 2017 M -> 2030 M; a first sample at 3 mm gave noisy 2106 M, a 16 mm span wavy
+// 2104 M (1 mm steps), a 4 mm span noisy 2189 M.
 // Pinned by: PrimitiveReach.TurnsAwayOnlyWordsThatLeaveTheWaste, the byte-identical plans.
-inline constexpr double kReachStepMm = 1.0;
+inline constexpr double kReachFirstMm = 1.0;
+inline constexpr double kReachStepMm = 3.0;
+inline constexpr double kReachSpanMm = 12.0;
 
 }  // namespace kerf::planner::tuning

@@ -78,22 +78,24 @@ TEST(PrimitiveReach, TurnsAwayOnlyWordsThatLeaveTheWaste) {
 }
 
 TEST(PrimitiveReach, FindsWhereAPrimitiveEntersTheMaterial) {
-  // A 100 mm square of material; the poses 10 mm to its left, at mid-height.
+  // A 100 mm square of material; the poses 5 mm to its left, at mid-height (the primitives
+  // are sampled no farther than kReachSpanMm).
   const geometry::Polyline square{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
   const planner::WasteMap waste(geometry::build_outline({{square, "square"}}, {}), 0.02);
   const double step = planner::tuning::kReachStepMm;
-  PrimitiveReach towards(waste, {{-10.0, 50.0}, 0.0}, 5.0, PrimitiveReach::End::Start);
-  EXPECT_FALSE(towards.leaves(SegmentKind::Straight, 10.0));  // up to the edge
-  EXPECT_TRUE(towards.leaves(SegmentKind::Straight, 10.04 + step));
-  // Radius 5 from 10 mm out: both circles stay 5 mm clear of the edge.
-  EXPECT_FALSE(towards.leaves(SegmentKind::Left, 2 * kPi * 5.0));
-  EXPECT_FALSE(towards.leaves(SegmentKind::Right, 2 * kPi * 5.0));
-  PrimitiveReach away(waste, {{-10.0, 50.0}, kPi}, 5.0, PrimitiveReach::End::Start);
+  ASSERT_GT(planner::tuning::kReachSpanMm, 5.04 + step);
+  PrimitiveReach towards(waste, {{-5.0, 50.0}, 0.0}, 2.0, PrimitiveReach::End::Start);
+  EXPECT_FALSE(towards.leaves(SegmentKind::Straight, 5.0));  // up to the edge
+  EXPECT_TRUE(towards.leaves(SegmentKind::Straight, 5.05 + step));
+  // Radius 2 from 5 mm out: both circles stay 3 mm clear of the edge.
+  EXPECT_FALSE(towards.leaves(SegmentKind::Left, 2 * kPi * 2.0));
+  EXPECT_FALSE(towards.leaves(SegmentKind::Right, 2 * kPi * 2.0));
+  PrimitiveReach away(waste, {{-5.0, 50.0}, kPi}, 2.0, PrimitiveReach::End::Start);
   EXPECT_FALSE(away.leaves(SegmentKind::Straight, 1000.0));
-  // Arriving heading -x: the last straight came from inside the square once longer than 10 mm.
-  PrimitiveReach arriving(waste, {{-10.0, 50.0}, kPi}, 5.0, PrimitiveReach::End::Goal);
-  EXPECT_FALSE(arriving.leaves(SegmentKind::Straight, 10.0));
-  EXPECT_TRUE(arriving.leaves(SegmentKind::Straight, 10.04 + step));
+  // Arriving heading -x: the last straight came from inside the square once longer than 5 mm.
+  PrimitiveReach arriving(waste, {{-5.0, 50.0}, kPi}, 2.0, PrimitiveReach::End::Goal);
+  EXPECT_FALSE(arriving.leaves(SegmentKind::Straight, 5.0));
+  EXPECT_TRUE(arriving.leaves(SegmentKind::Straight, 5.05 + step));
   // Arriving heading +y along the edge, 1 mm out: a right arc into it swept round through the
   // material (its centre 4 mm inside), a left arc through the waste (its centre 6 mm out).
   PrimitiveReach along(waste, {{-1.0, 50.0}, kPi / 2}, 5.0, PrimitiveReach::End::Goal);
