@@ -4,6 +4,7 @@
 // files, so `kerf report` draws exactly what `kerf plan` drew, without planning again.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -166,6 +167,15 @@ ReportColour report_colour(char what);
 
 // PNG pixels per pt (the PNG is the overview page at this zoom).
 inline constexpr double kPngPixelsPerPoint = 2.0;
+
+// The PDF's part pages and section rows stop where a person stops reading paper: a page per
+// part up to kReportMaxPartPages parts (past that, the parts table lists every part), and the
+// first kReportMaxSectionRows sections (plan.json lists every one). A page per part of the
+// bench's 200-part sheet made a 396-page PDF, 0.48 s of its 1.1 s of CPU, and its 5600 section
+// rows 150 pages more (docs/performance.md). Pinned by ReportRender.ManyPartsGetATableNotAPageEach
+// and ReportRender.LongSectionListsStopAtTheirLimit.
+inline constexpr size_t kReportMaxPartPages = 50;
+inline constexpr size_t kReportMaxSectionRows = 1000;
 
 // A point of a loop at arc length s from its first vertex (wrapping), and the stretch of
 // the loop from s0 to s1 (s1 < s0 wraps; s1 == s0 with a length over half the loop is the

@@ -200,7 +200,8 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
     if (hooks.bookmark) hooks.bookmark("Detail " + d.name, page);
     draw_map_page(cr, in, bounds, d.frame, "detail " + d.name + ": " + d.why, page, true, {}, false, nullptr, form);
   }
-  if (in.parts.size() > 1)
+  // A page per part up to kReportMaxPartPages; past that the parts table lists them (report_tables).
+  if (in.parts.size() > 1 && in.parts.size() <= kReportMaxPartPages)
     for (size_t i = 0; i < in.parts.size(); ++i) {
       hooks.next_page();
       ++page;

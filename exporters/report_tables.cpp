@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "exporters/report_cairo.hpp"
+#include "exporters/report_page.hpp"
 
 namespace kerf::exporters::detail {
 
@@ -77,6 +78,15 @@ class Table {
 
   void gap(double d) { y_ += d; }
 
+  // A line of grey text under the rows, in the table's own font.
+  void note(const std::string& line) {
+    constexpr double kNote = 14.0;
+    if (y_ + kNote > kPageHeight - 40.0) new_page();
+    font(cr_, 7.5);
+    text(cr_, kMargin + 3.0, y_ + 10.0, line, kGrey);
+    y_ += kNote;
+  }
+
   void start() { first_page(); }
 
  private:
@@ -135,9 +145,18 @@ class Table {
 
 }  // namespace
 
-void draw_tables(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks, int& page) {
-  Table t(cr, in, hooks, page);
-  t.start();
+namespace {
+
+const char* direction_text(int direction) {
+  return direction > 0 ? "along the loop" : direction < 0 ? "against the loop" : "not followed";
+}
+
+int part_of(const ReportInput& in, int loop) {
+  return loop >= 0 && static_cast<size_t>(loop) < in.loops.size() ? in.loops[static_cast<size_t>(loop)].part : -1;
+}
+
+// In cutting order, the sections never cut last; the first kReportMaxSectionRows of them.
+void sections_table(Table& t, const ReportInput& in) {
   std::vector<const ReportSection*> secs;
   for (const auto& s : in.sections) secs.push_back(&s);
   std::stable_sort(secs.begin(), secs.end(), [](auto* a, auto* b) {
@@ -149,47 +168,100 @@ void draw_tables(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks,
            {"Loop", 40, Align::Right}, {"Part", 40, Align::Right}, {"From s (mm)", 70, Align::Right},
            {"To s (mm)", 70, Align::Right}, {"Length (mm)", 70, Align::Right}, {"Time (s)", 60, Align::Right},
            {"Direction", 110, Align::Left}});
-  for (const ReportSection* s : secs) {
-    const Rgb sw = type_colour(s->type);
-    int part = -1;
-    if (s->loop >= 0 && static_cast<size_t>(s->loop) < in.loops.size()) part = in.loops[static_cast<size_t>(s->loop)].part;
-    const std::string dir = s->direction > 0 ? "along the loop" : s->direction < 0 ? "against the loop" : "not followed";
-    t.row({std::string(type_name(s->type)) + " (" + s->type + ")", s->order >= 0 ? std::to_string(s->order + 1) : "not cut",
-           std::to_string(s->id), std::to_string(s->loop), part >= 0 ? std::to_string(part) : "-", fmt("%.1f", s->s0),
-           fmt("%.1f", s->s1), fmt("%.1f", s->length), fmt("%.1f", s->time), dir},
+  for (size_t i = 0; i < secs.size() && i < kReportMaxSectionRows; ++i) {
+    const ReportSection& s = *secs[i];
+    const Rgb sw = type_colour(s.type);
+    const int part = part_of(in, s.loop);
+    t.row({std::string(type_name(s.type)) + " (" + s.type + ")", s.order >= 0 ? std::to_string(s.order + 1) : "not cut",
+           std::to_string(s.id), std::to_string(s.loop), part >= 0 ? std::to_string(part) : "-", fmt("%.1f", s.s0),
+           fmt("%.1f", s.s1), fmt("%.1f", s.length), fmt("%.1f", s.time), direction_text(s.direction)},
           &sw);
+  }
+  if (secs.size() > kReportMaxSectionRows)
+    t.note("... and " + std::to_string(secs.size() - kReportMaxSectionRows) +
+           " more sections not shown here: the plan's .plan.json lists every one");
+}
+
+// One row a part: where it is, its size, its sections and what of it is not reached.
+void parts_table(Table& t, const ReportInput& in) {
+  std::vector<size_t> sections(in.parts.size(), 0);
+  std::vector<double> unreached(in.parts.size(), 0.0);
+  auto index = [&](int loop) {
+    const int part = part_of(in, loop);
+    return part >= 0 && static_cast<size_t>(part) < in.parts.size() ? static_cast<size_t>(part) : in.parts.size();
+  };
+  for (const auto& s : in.sections)
+    if (const size_t i = index(s.loop); i < in.parts.size()) ++sections[i];
+  for (const auto& u : in.unreachable)
+    if (const size_t i = index(u.loop); i < in.parts.size()) unreached[i] += u.length;
+  t.begin("Parts", {{"Part", 40, Align::Right}, {"Outer loop", 60, Align::Right}, {"Holes", 45, Align::Right},
+                    {"From (x, y) mm", 110, Align::Left}, {"Size (mm)", 110, Align::Left},
+                    {"Sections", 55, Align::Right}, {"Unreachable (mm)", 90, Align::Right}});
+  for (size_t i = 0; i < in.parts.size(); ++i) {
+    const ReportPart& part = in.parts[i];
+    BBox b;
+    if (part.outer >= 0 && static_cast<size_t>(part.outer) < in.loops.size())
+      add_points(b, in.loops[static_cast<size_t>(part.outer)].points);
+    const std::string from = b.empty() ? "-" : fmt("(%.1f, ", b.xmin) + fmt("%.1f)", b.ymin);
+    const std::string size = b.empty() ? "-" : fmt("%.1f x ", b.width()) + fmt("%.1f", b.height());
+    t.row({std::to_string(i), std::to_string(part.outer), std::to_string(part.holes.size()), from, size,
+           std::to_string(sections[i]), fmt("%.1f", unreached[i])});
+  }
+}
+
+void unreachable_table(Table& t, const ReportInput& in) {
+  t.begin("Unreachable stretches (orange on the drawing)",
+          {{"#", 25, Align::Right}, {"Loop", 35, Align::Right}, {"From s", 50, Align::Right},
+           {"To s", 50, Align::Right}, {"Length (mm)", 60, Align::Right}, {"Near (x, y) mm", 95, Align::Left},
+           {"Remedy", 150, Align::Left}, {"Reason", 320, Align::Left}});
+  for (size_t i = 0; i < in.unreachable.size(); ++i) {
+    const auto& u = in.unreachable[i];
+    std::string near = u.points.empty() ? "-" : fmt("(%.1f, ", u.points.front().x) + fmt("%.1f)", u.points.front().y);
+    std::string remedy;
+    if (u.pilot_hole) remedy = "pilot hole at " + fmt("(%.1f, ", u.pilot_hole->x) + fmt("%.1f)", u.pilot_hole->y);
+    if (!u.relief_cut.empty()) remedy += std::string(remedy.empty() ? "" : "; ") + "relief cut";
+    if (remedy.empty()) remedy = "none found";
+    t.row({std::to_string(i + 1), std::to_string(u.loop), fmt("%.1f", u.s0), fmt("%.1f", u.s1), fmt("%.1f", u.length),
+           near, remedy, u.reason},
+          nullptr, kBlack);
+  }
+}
+
+void links_table(Table& t, const ReportInput& in) {
+  t.begin("Links (yellow on the drawing)", {{"Link", 40, Align::Right}, {"Kind", 100, Align::Left},
+                                            {"From section", 80, Align::Right}, {"To section", 80, Align::Right},
+                                            {"Length (mm)", 80, Align::Right}});
+  for (const auto& l : in.links)
+    t.row({std::to_string(l.id), l.kind, l.from_section >= 0 ? std::to_string(l.from_section) : "-",
+           l.to_section >= 0 ? std::to_string(l.to_section) : "-", fmt("%.1f", l.length)});
+}
+
+void warnings_table(Table& t, const ReportInput& in) {
+  t.begin("Warnings", {{"#", 25, Align::Right}, {"Warning", 760, Align::Left}});
+  for (size_t i = 0; i < in.summary.warnings.size(); ++i) t.row({std::to_string(i + 1), in.summary.warnings[i]});
+}
+
+}  // namespace
+
+void draw_tables(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks, int& page) {
+  Table t(cr, in, hooks, page);
+  t.start();
+  sections_table(t, in);
+  if (in.parts.size() > 1) {
+    t.gap(14.0);
+    parts_table(t, in);
   }
   if (!in.unreachable.empty()) {
     t.gap(14.0);
-    t.begin("Unreachable stretches (orange on the drawing)",
-            {{"#", 25, Align::Right}, {"Loop", 35, Align::Right}, {"From s", 50, Align::Right},
-             {"To s", 50, Align::Right}, {"Length (mm)", 60, Align::Right}, {"Near (x, y) mm", 95, Align::Left},
-             {"Remedy", 150, Align::Left}, {"Reason", 320, Align::Left}});
-    for (size_t i = 0; i < in.unreachable.size(); ++i) {
-      const auto& u = in.unreachable[i];
-      std::string near = u.points.empty() ? "-" : fmt("(%.1f, ", u.points.front().x) + fmt("%.1f)", u.points.front().y);
-      std::string remedy;
-      if (u.pilot_hole) remedy = "pilot hole at " + fmt("(%.1f, ", u.pilot_hole->x) + fmt("%.1f)", u.pilot_hole->y);
-      if (!u.relief_cut.empty()) remedy += std::string(remedy.empty() ? "" : "; ") + "relief cut";
-      if (remedy.empty()) remedy = "none found";
-      t.row({std::to_string(i + 1), std::to_string(u.loop), fmt("%.1f", u.s0), fmt("%.1f", u.s1), fmt("%.1f", u.length),
-             near, remedy, u.reason},
-            nullptr, kBlack);
-    }
+    unreachable_table(t, in);
   }
   if (!in.links.empty()) {
     t.gap(14.0);
-    t.begin("Links (yellow on the drawing)", {{"Link", 40, Align::Right}, {"Kind", 100, Align::Left},
-                                              {"From section", 80, Align::Right}, {"To section", 80, Align::Right},
-                                              {"Length (mm)", 80, Align::Right}});
-    for (const auto& l : in.links)
-      t.row({std::to_string(l.id), l.kind, l.from_section >= 0 ? std::to_string(l.from_section) : "-",
-             l.to_section >= 0 ? std::to_string(l.to_section) : "-", fmt("%.1f", l.length)});
+    links_table(t, in);
   }
   if (!in.summary.warnings.empty()) {
     t.gap(14.0);
-    t.begin("Warnings", {{"#", 25, Align::Right}, {"Warning", 760, Align::Left}});
-    for (size_t i = 0; i < in.summary.warnings.size(); ++i) t.row({std::to_string(i + 1), in.summary.warnings[i]});
+    warnings_table(t, in);
   }
 }
 

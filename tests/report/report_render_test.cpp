@@ -258,6 +258,55 @@ TEST_F(ReportRender, SeveralPartsGetAPageEach) {
   EXPECT_NE(all.find("2 parts"), std::string::npos);
 }
 
+// The synthetic square and n - 1 copies of it in a row, each a part of its own.
+ReportInput synthetic_parts(size_t n) {
+  ReportInput in = synthetic_input();
+  const exporters::ReportLoop square = in.loops[0];
+  for (size_t i = 1; i < n; ++i) {
+    exporters::ReportLoop copy = square;
+    for (Point& p : copy.points) p.x += 150.0 * static_cast<double>(i);
+    copy.part = static_cast<int>(i);
+    in.loops.push_back(copy);
+    in.parts.push_back({static_cast<int>(in.loops.size()) - 1, {}});
+  }
+  return in;
+}
+
+size_t count_of(const std::string& text, const std::string& words) {
+  size_t n = 0;
+  for (size_t at = text.find(words); at != std::string::npos; at = text.find(words, at + 1)) ++n;
+  return n;
+}
+
+TEST_F(ReportRender, ManyPartsGetATableNotAPageEach) {
+  const size_t most = exporters::kReportMaxPartPages;
+  const std::string at_limit = pdf_of(synthetic_parts(most), "at_limit");
+  const std::string past_limit = pdf_of(synthetic_parts(most + 1), "past_limit");
+  // At the limit, a page per part; past it, none, and the parts table lists every part.
+  EXPECT_NE(pdf_text(at_limit).find("part " + std::to_string(most) + " of " + std::to_string(most)), std::string::npos);
+  const std::string past = pdf_text(past_limit);
+  EXPECT_EQ(past.find("part 1 of"), std::string::npos);
+  EXPECT_LT(pdf_pages(past_limit) + static_cast<int>(most) - 5, pdf_pages(at_limit));
+  EXPECT_NE(past.find("Parts"), std::string::npos);
+  EXPECT_EQ(count_of(past, "100.0 x 100.0"), most + 1) << "a row per part, with its size";
+  EXPECT_NE(past.find("(" + std::to_string(150 * most) + ".0, 0.0)"), std::string::npos) << "the last part's corner";
+}
+
+TEST_F(ReportRender, LongSectionListsStopAtTheirLimit) {
+  const size_t most = exporters::kReportMaxSectionRows;
+  ReportInput in = synthetic_input();
+  const exporters::ReportSection first = in.sections[0];
+  while (in.sections.size() < most) in.sections.push_back(first);
+  const std::string at_limit = pdf_text(pdf_of(in, "rows_at_limit"));
+  EXPECT_EQ(at_limit.find("more sections"), std::string::npos);
+  for (int i = 0; i < 7; ++i) in.sections.push_back(first);
+  const std::string past = pdf_text(pdf_of(in, "rows_past_limit"));
+  EXPECT_NE(past.find("... and 7 more sections not shown here"), std::string::npos);
+  // Every synthetic section is followed along its loop: a row each, and none past the limit.
+  EXPECT_EQ(count_of(at_limit, "along the loop"), most);
+  EXPECT_EQ(count_of(past, "along the loop"), most);
+}
+
 TEST_F(ReportRender, SmallBusyPlacesGetADetail) {
   // The cardioid's cusp (branches and passes a few mm apart) is a few mm on the overview.
   const RealPlan real = plan_sample("cardioid.svg");
