@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/invariant.hpp"
 #include "planner/primitive_reach.hpp"
 #include "planner/tuning.hpp"
 
@@ -44,7 +45,13 @@ std::optional<DubinsPath> best_in_waste(const Pose& a, const Pose& b, const Conn
       return std::nullopt;
     }
     if (s.length < skip_below) continue;  // tested before: it left the waste
-    if (ends.leave(s)) continue;
+    if (ends.leave(s)) {
+      // Debug builds check the promise on every word turned away (a memo entry counts it as
+      // tested and failed, as the path test would have it).
+      KERF_ASSERT(!ctx.waste->path_in_waste(dubins_build(a, ctx.rmin, s)),
+                  "a word turned away by its end segment fails the path test too");
+      continue;
+    }
     if (!start) start.emplace(a);
     DubinsPath p = dubins_build(*start, ctx.rmin, s);
     if (ctx.waste->path_in_waste(p)) {

@@ -208,8 +208,8 @@ inline constexpr double kReachDepthTols = 2.0;
 // depth shows no deep point can be nearer), up to kReachSpanMm from the pose. Speed only: the
 // words worth turning away enter the material within a few mm of the pose, and sampling
 // farther costs more depth probes than it saves path tests. Instructions of `kerf plan
-// --formats json` (callgrind) against none turned away: noisy 10^5 3348 M -> 1946 M, wavy
-// (Rmin 20) 2017 M -> 2030 M; a first sample at 3 mm gave noisy 2106 M, a 16 mm span wavy
+// --formats json` (callgrind) against none turned away: noisy 10^5 3348 M -> 1940 M, wavy
+// (Rmin 20) 2017 M -> 2027 M; a first sample at 3 mm gave noisy 2106 M, a 16 mm span wavy
 // 2104 M (1 mm steps), a 4 mm span noisy 2189 M.
 // Pinned by: PrimitiveReach.TurnsAwayOnlyWordsThatLeaveTheWaste, the byte-identical plans.
 inline constexpr double kReachFirstMm = 1.0;
