@@ -59,14 +59,17 @@ std::pair<std::string, std::string> split(const std::string& input) {
 
 // Tighter than kerf's (10 s of CPU, 30 s of wall time): an input, with the child's stack
 // printed after the wall limit (half as long again), must end inside libFuzzer's 10 s
-// timeout (scripts/fuzz), even on a loaded machine. 1 s of CPU (a timer, reader_child.cpp)
-// still reads a 64 KiB input (the target's largest) many times over in this build, and an
-// endless loop in kerf's soup code is still caught at it with its stack. With 3 s (RLIMIT_CPU,
-// whole seconds, so 3 to 4 s), the inputs that reach the limit took 70 s of every 100 s of a
-// campaign, and it ran 10 inputs/s; at 1 s, 26/s from the same corpus (docs/fuzzing.md).
+// timeout (scripts/fuzz), even on a loaded machine. A quarter second of CPU (a timer,
+// reader_child.cpp) reads every input of the campaigns' corpus that ends at all: of its 1320
+// inputs, the same 36 (assimp's endless loops) reach the limit at 1 s and at 0.25 s, with the
+// same coverage, and 42 at 0.1 s; replaying the corpus took 58 s of CPU at 1 s and 31 s at
+// 0.25 s. An endless loop in kerf's soup code is still caught at it with its stack. With 3 s
+// (RLIMIT_CPU, whole seconds, so 3 to 4 s), the inputs that reach the limit took 70 s of every
+// 100 s of a campaign, and it ran 10 inputs/s; at 1 s, 26/s from the same corpus
+// (docs/fuzzing.md).
 kerf::formats::ChildLimits child_limits() {
   kerf::formats::ChildLimits limits;
-  limits.cpu_seconds = 1.0;
+  limits.cpu_seconds = 0.25;
   limits.wall_seconds = 5;
   return limits;
 }
