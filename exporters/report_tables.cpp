@@ -246,11 +246,13 @@ void warnings_table(Table& t, const ReportInput& in) {
 void draw_tables(cairo_t* cr, const ReportInput& in, const DocumentHooks& hooks, int& page) {
   Table t(cr, in, hooks, page);
   t.start();
-  sections_table(t, in);
+  // The parts first: on a sheet of many parts, the one summary of each (and the only one past
+  // kReportMaxPartPages parts).
   if (in.parts.size() > 1) {
-    t.gap(14.0);
     parts_table(t, in);
+    t.gap(14.0);
   }
+  sections_table(t, in);
   if (!in.unreachable.empty()) {
     t.gap(14.0);
     unreachable_table(t, in);

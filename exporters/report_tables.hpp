@@ -1,5 +1,6 @@
-// Internal to kerf_exporter_report: the PDF's last pages, tables of the sections in cutting
-// order, the unreachable stretches, the links and the warnings, continued over pages.
+// Internal to kerf_exporter_report: the PDF's last pages, tables of the parts (when several),
+// the sections in cutting order (the first kReportMaxSectionRows), the unreachable stretches,
+// the links and the warnings, continued over pages.
 #pragma once
 
 #include <cairo.h>
