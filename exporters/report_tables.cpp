@@ -143,10 +143,6 @@ class Table {
   bool stripe_ = false;
 };
 
-}  // namespace
-
-namespace {
-
 const char* direction_text(int direction) {
   return direction > 0 ? "along the loop" : direction < 0 ? "against the loop" : "not followed";
 }
