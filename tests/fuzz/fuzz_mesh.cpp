@@ -67,12 +67,20 @@ std::pair<std::string, std::string> split(const std::string& input) {
 // (RLIMIT_CPU, whole seconds, so 3 to 4 s), the inputs that reach the limit took 70 s of every
 // 100 s of a campaign, and it ran 10 inputs/s; at 1 s, 26/s from the same corpus
 // (docs/fuzzing.md).
-kerf::formats::ChildLimits child_limits() {
+kerf::formats::ChildLimits child_limits(double cpu_seconds = 0.25) {
   kerf::formats::ChildLimits limits;
-  limits.cpu_seconds = 0.25;
+  limits.cpu_seconds = cpu_seconds;
   limits.wall_seconds = 5;
   return limits;
 }
+
+// The CPU timer stops the child wherever it is, so a child stopped at the limit in kerf's code
+// may have spent nearly all of it in assimp: such an input is read again in a child with this
+// much CPU, and only a second stop in kerf's code is kerf's (an endless loop there reaches any
+// limit). Set by crash-afd15fab (fuzz_mesh on 29c0741): an OBJ that assimp took 0.19 s to
+// refuse, stopped while kerf built the error message; alone it reads in 0.19 s. Within
+// libFuzzer's 10 s timeout with the first child's 0.25 s and the wall limit.
+constexpr double kRetryCpuSeconds = 2.0;
 
 // In the child: one input, its coverage first.
 std::string read_in_child(const std::string& input) {
@@ -90,6 +98,7 @@ std::string read_in_child(const std::string& input) {
 // How the children that did not finish an input ended, printed at exit.
 struct Tally {
   size_t inputs = 0, crashed = 0, aborted = 0, cpu = 0, memory = 0, wall = 0, report = 0, no_stack = 0;
+  size_t read_again = 0;  // stopped at the CPU limit in kerf's code, read again (kRetryCpuSeconds)
 
   void count(ChildStatus status, Owner owner) {
     if (owner == Owner::Unknown && status != ChildStatus::OutOfMemory) ++no_stack;
@@ -110,9 +119,10 @@ void print_tally() {
   std::fprintf(stderr,
                "fuzz_mesh: %zu inputs; the reading child died in assimp on %zu: %zu crashed, %zu aborted, "
                "%zu at the CPU limit, %zu at the memory limit, %zu at the wall limit, %zu by a sanitizer "
-               "report (%zu of these left no stack)\n",
+               "report (%zu of these left no stack); %zu read again after a stop at the CPU limit in kerf's code\n",
                tally.inputs, tally.crashed + tally.aborted + tally.cpu + tally.memory + tally.wall + tally.report,
-               tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack);
+               tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack,
+               tally.read_again);
 }
 
 [[noreturn]] void kerf_failed(const std::string& what, const std::string& report) {
@@ -124,15 +134,22 @@ void print_tally() {
 void read_isolated(const std::string& input) {
   static const kerf::fuzz::ChildReports reports;
   static kerf::fuzz::ReaderChild child(read_in_child, [] { reports.prepare_child(); }, child_limits());
+  static kerf::fuzz::ReaderChild again(read_in_child, [] { reports.prepare_child(); }, child_limits(kRetryCpuSeconds));
   const auto [hint, bytes] = split(input);
   const std::string name = "<memory>." + hint;
   kerf::formats::check_mesh_bytes(name, bytes, hint);
-  const kerf::formats::ChildResult r = child.run(input);
+  kerf::formats::ChildResult r = child.run(input);
+  kerf::fuzz::ChildReport report;
+  if (r.status != ChildStatus::Done) report = reports.take();
+  if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf) {
+    ++tally.read_again;
+    r = again.run(input);
+    report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports.take();
+  }
   if (r.status == ChildStatus::Done) {
     mesh::decode(name, kerf::fuzz::take_counters(r.output));
     return;
   }
-  const kerf::fuzz::ChildReport report = reports.take();
   if (report.owner == Owner::Kerf) kerf_failed("died in kerf's code", report.text);
   if (r.status == ChildStatus::Failed && report.owner == Owner::Unknown)
     kerf_failed("failed: " + r.detail, report.text);  // an exception other than InputError
