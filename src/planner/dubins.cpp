@@ -341,10 +341,7 @@ double curvature(const DubinsSegment& segment) {
   return 0.0;
 }
 
-namespace {
-
-// pose_at(segment, u) with the sine and cosine of segment.start.theta given: the same pose.
-Pose pose_on(const DubinsSegment& segment, double u, double s0, double c0) {
+Pose pose_at(const DubinsSegment& segment, double u, double s0, double c0) {
   u = std::clamp(u, 0.0, segment.length);
   const Pose& s = segment.start;
   if (segment.kind == SegmentKind::Straight) return {s.p + u * Point{c0, s0}, s.theta};
@@ -357,11 +354,11 @@ Pose pose_on(const DubinsSegment& segment, double u, double s0, double c0) {
           theta};
 }
 
-}  // namespace
-
 Pose pose_at(const DubinsSegment& segment, double u) {
-  return pose_on(segment, u, std::sin(segment.start.theta), std::cos(segment.start.theta));
+  return pose_at(segment, u, std::sin(segment.start.theta), std::cos(segment.start.theta));
 }
+
+SegmentKind segment_kind(DubinsWord word, std::size_t i) { return kind_of(to_string(word)[i]); }
 
 std::optional<DubinsPath> dubins_path(Pose from, Pose to, double rho, DubinsWord word) {
   const Tpq w = solve(to_local(from, to, rho), word);
@@ -531,7 +528,7 @@ Pose PathSamples::pose(std::size_t i) const {
     pc.cs = std::cos(seg.start.theta);
     pc.trig_known = true;
   }
-  return pose_on(seg, seg.length * (static_cast<double>(k) / static_cast<double>(pc.n)), pc.sn, pc.cs);
+  return pose_at(seg, seg.length * (static_cast<double>(k) / static_cast<double>(pc.n)), pc.sn, pc.cs);
 }
 
 double PathSamples::arc(std::size_t i) const {

@@ -32,6 +32,8 @@ inline constexpr double kDubinsAngleSnap = 1e-10;
 
 enum class SegmentKind { Left, Right, Straight };
 std::string_view to_string(SegmentKind kind);
+// The kind of segment i (0, 1, 2) of a word: LSR's are Left, Straight, Right.
+SegmentKind segment_kind(DubinsWord word, std::size_t i);
 
 // One segment with its exact geometry. end.theta = start.theta + sweep (unwrapped), so
 // headings along a path are continuous. A segment may have length 0 (then start == end).
@@ -49,6 +51,9 @@ struct DubinsSegment {
 double curvature(const DubinsSegment& segment);
 // Pose at arc length u (clamped to [0, segment.length]) along a segment.
 Pose pose_at(const DubinsSegment& segment, double u);
+// The same pose, with the sine and cosine of segment.start.theta given: many poses along one
+// segment cost a sincos each.
+Pose pose_at(const DubinsSegment& segment, double u, double start_sin, double start_cos);
 
 struct DubinsPath {
   Pose start;

@@ -9,15 +9,6 @@
 namespace kerf::planner {
 namespace {
 
-// A word's segment kinds, first to last.
-std::array<SegmentKind, 3> kinds_of(DubinsWord word) {
-  const std::string_view letters = to_string(word);
-  std::array<SegmentKind, 3> out{};
-  for (size_t i = 0; i < 3; ++i)
-    out[i] = letters[i] == 'L' ? SegmentKind::Left : (letters[i] == 'R' ? SegmentKind::Right : SegmentKind::Straight);
-  return out;
-}
-
 // Driven backwards, a left arc into a pose is a right arc out of the pose turned round (the
 // same centre), and a right arc a left one.
 SegmentKind reversed(SegmentKind kind) {
@@ -40,11 +31,22 @@ PrimitiveReach::PrimitiveReach(const WasteMap& waste, Pose pose, double rho, End
   if (end == End::Goal) pose_.theta += std::numbers::pi;
   sn_ = std::sin(pose_.theta);
   cs_ = std::cos(pose_.theta);
+  // Each primitive as a segment as long as the span: no sample lies farther.
+  for (const SegmentKind kind : {SegmentKind::Left, SegmentKind::Right, SegmentKind::Straight}) {
+    DubinsSegment& seg = primitives_[static_cast<size_t>(kind)];
+    seg.kind = kind;
+    seg.length = tuning::kReachSpanMm;
+    seg.start = pose_;
+    if (kind == SegmentKind::Straight) continue;
+    const double sigma = kind == SegmentKind::Left ? 1.0 : -1.0;
+    seg.radius = rho;
+    seg.sweep = sigma * tuning::kReachSpanMm / rho;
+  }
 }
 
 bool PrimitiveReach::leaves(const DubinsSolution& solution) {
   const size_t i = end_ == End::Start ? 0 : 2;
-  return leaves(kinds_of(solution.word)[i], rho_ * solution.normalized[i]);
+  return leaves(segment_kind(solution.word, i), rho_ * solution.normalized[i]);
 }
 
 bool PrimitiveReach::leaves(SegmentKind kind, double length) {
@@ -65,12 +67,8 @@ bool PrimitiveReach::leaves(SegmentKind kind, double length) {
   return length >= ray.out;
 }
 
-// As dubins.cpp's arcs: relative to the start point, one sincos per sample.
 Point PrimitiveReach::point_at(SegmentKind kind, double u) const {
-  if (kind == SegmentKind::Straight) return pose_.p + u * Point{cs_, sn_};
-  const double sigma = kind == SegmentKind::Left ? 1.0 : -1.0;
-  const double theta = pose_.theta + sigma * u / rho_;
-  return pose_.p + sigma * rho_ * Point{std::sin(theta) - sn_, cs_ - std::cos(theta)};
+  return pose_at(primitives_[static_cast<size_t>(kind)], u, sn_, cs_).p;
 }
 
 }  // namespace kerf::planner

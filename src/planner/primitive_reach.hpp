@@ -51,7 +51,8 @@ class PrimitiveReach {
   double rho_;
   End end_;
   double level_;  // mm: depth beyond which no point of a path in waste lies
-  std::array<Ray, 3> rays_{};  // by SegmentKind
+  std::array<Ray, 3> rays_{};                   // by SegmentKind
+  std::array<DubinsSegment, 3> primitives_{};   // by SegmentKind, from pose_
 };
 
 }  // namespace kerf::planner
