@@ -275,17 +275,35 @@ void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width) {
   cairo_stroke(cr);
 }
 
+// A line's width is the sum of its words' and spaces' advances, so each word is measured once:
+// measuring the whole line again for every word it takes was a quarter of the sheet's PDF (600
+// unreachable reasons of 40 words each). Where the sum lies within kWrapExactPt of the
+// limit, the candidate line is measured whole, so every break falls where measuring each
+// candidate put it.
 std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width) {
+  constexpr double kWrapExactPt = 1e-6;  // far above the rounding of a sum of advances
   std::vector<std::string> lines;
   std::string line, word;
+  double line_w = 0.0;
+  const double space_w = text_width(cr, " ");
   auto flush_word = [&] {
     if (word.empty()) return;
-    const std::string candidate = line.empty() ? word : line + " " + word;
-    if (!line.empty() && text_width(cr, candidate) > width) {
-      lines.push_back(line);
+    const double word_w = text_width(cr, word);
+    if (line.empty()) {
       line = word;
+      line_w = word_w;
     } else {
-      line = candidate;
+      double candidate_w = line_w + space_w + word_w;
+      if (std::abs(candidate_w - width) <= kWrapExactPt) candidate_w = text_width(cr, line + " " + word);
+      if (candidate_w > width) {
+        lines.push_back(line);
+        line = word;
+        line_w = word_w;
+      } else {
+        line += ' ';
+        line += word;
+        line_w = candidate_w;
+      }
     }
     word.clear();
   };

@@ -35,3 +35,6 @@ kerf_test(kerf_plan_json_test SOURCES plan_json_test.cpp
 
 # Marks closer than a gap share one: the cells give the groups of trying every group.
 kerf_test(kerf_report_cluster_test SOURCES report_cluster_test.cpp DEPS kerf_exporter_report PkgConfig::CAIRO)
+
+# Table cells break where measuring every candidate line whole breaks them.
+kerf_test(kerf_report_wrap_test SOURCES report_wrap_test.cpp DEPS kerf_exporter_report kerf_exporter_cairo PkgConfig::CAIRO)
