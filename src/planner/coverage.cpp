@@ -5,6 +5,8 @@
 
 #include "geometry/cgal/segment_tree.hpp"
 #include "planner/tuning.hpp"
+#include "geometry/invariant.hpp"
+#include "planner/validate.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -19,10 +21,9 @@ CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
   CoverageMask mask;
   mask.step = curve.length() / static_cast<double>(m);
   mask.covered.assign(m, false);
-  mask.at.resize(m);
   // The drawing itself, not the rounded model the planner steers by: a fillet at a reflex
   // vertex lies up to 0.125 mm into waste, and the promise is about the drawn curve.
-  for (size_t k = 0; k < m; ++k) mask.at[k] = curve.drawn_point_at(mask.s_of(k));
+  mask.at = curve.drawn_points(mask.step, m);
   return mask;
 }
 
@@ -31,6 +32,11 @@ CoverageMask empty_mask(const Curve& curve, const PlannerConfig& cfg) {
 constexpr double kDecidedMm = 1e-7;
 // Segments are filed in every cell their box, grown by the tolerance and this, meets.
 constexpr double kFiledBeyondMm = 1e-6;
+// What a sample the grid found uncovered leaves to the next: moving by d, no segment of the cell
+// comes nearer than by d, so while the samples stay in the cell and have moved less than
+// (nearest - tol - kDecidedMm) in all, each is uncovered as a scan of the cell would say.
+// Each step also gives up this much for the rounding of the distances (about 1e-12 mm).
+constexpr double kSlackPerStepMm = 1e-9;
 // Cell indices must fit 32 bits each; a path beyond that is left to the tree.
 constexpr double kMaxIndex = 2147483647.0;
 
@@ -108,28 +114,72 @@ bool PathCoverage::exactly_covered(Point q, double tol) const {
   return tree_->nearest(q).distance <= tol;
 }
 
-bool PathCoverage::covered(Point q, double tol) const {
-  if (!gridded_) return exactly_covered(q, tol);
+// Case analysis of one sample against the grid:
+//  - off the grid (indices beyond 32 bits): the tree decides;
+//  - a segment of the cell within tol - kDecidedMm: covered (the segment that covered the
+//    sample before is tried first: the next sample is usually near it too);
+//  - every segment of the cell beyond tol + kDecidedMm: uncovered, and `scan.clear` says by
+//    how much, for the samples after it;
+//  - else, within rounding of tol: the tree decides.
+PathCoverage::Scan PathCoverage::scan(Point q, double tol, uint32_t hint) const {
+  Scan out;
   const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
-  if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) return exactly_covered(q, tol);
-  const uint64_t key = cell_key(fx, fy);
-  const size_t h = slot_of(key);
+  if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) {
+    out.covered = exactly_covered(q, tol);
+    return out;
+  }
+  out.cell = cell_key(fx, fy);
+  if (hint < segs_.size() && segment_distance(q, segs_[hint]) <= tol - kDecidedMm) {
+    out.covered = true;
+    out.hit = hint;
+    return out;
+  }
+  const size_t h = slot_of(out.cell);
   double nearest = INFINITY;
   for (uint32_t i = slot_start_[h]; i < slot_start_[h + 1]; ++i) {
-    if (buckets_[i].cell != key) continue;  // another cell in the same slot
+    if (buckets_[i].cell != out.cell) continue;  // another cell in the same slot
     nearest = std::min(nearest, segment_distance(q, segs_[buckets_[i].segment]));
-    if (nearest <= tol - kDecidedMm) return true;
+    if (nearest <= tol - kDecidedMm) {
+      out.covered = true;
+      out.hit = buckets_[i].segment;
+      return out;
+    }
   }
-  if (nearest > tol + kDecidedMm) return false;  // no segment in the cell is within tol
-  return exactly_covered(q, tol);
+  if (nearest > tol + kDecidedMm) {
+    out.clear = nearest - tol - kDecidedMm;  // no segment in the cell is within tol
+    return out;
+  }
+  out.covered = exactly_covered(q, tol);
+  return out;
 }
 
 CoverageMask PathCoverage::mask(const Curve& curve) const {
   CoverageMask mask = empty_mask(curve, cfg_);
   if (segs_.empty()) return mask;
   const double tol = covered_within(cfg_);
-  for (size_t k = 0; k < mask.covered.size(); ++k) mask.covered[k] = covered(mask.at[k], tol);
+  if (!gridded_) {
+    for (size_t k = 0; k < mask.covered.size(); ++k) mask.covered[k] = exactly_covered(mask.at[k], tol);
+    return mask;
+  }
+  Scan last;
+  for (size_t k = 0; k < mask.covered.size(); ++k) {
+    const Point q = mask.at[k];
+    if (last.clear > 0 && k > 0) {
+      last.clear -= geometry::distance(q, mask.at[k - 1]) + kSlackPerStepMm;
+      const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
+      if (last.clear > 0 && std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex && cell_key(fx, fy) == last.cell)
+        continue;  // uncovered, as the scan would say
+    }
+    last = scan(q, tol, last.hit);
+    mask.covered[k] = last.covered;
+  }
+  if constexpr (kInvariantsOn) validate_mask(mask, tol);
   return mask;
+}
+
+void PathCoverage::validate_mask(const CoverageMask& mask, double tol) const {
+  for (size_t k = 0; k < mask.covered.size(); ++k)
+    KERF_ASSERT(mask.covered[k] == scan(mask.at[k], tol, UINT32_MAX).covered, "coverage sample skipped wrongly");
 }
 
 CoverageMask coverage_mask(const std::vector<PathRun>& path, const Curve& curve, const PlannerConfig& cfg) {

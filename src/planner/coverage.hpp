@@ -37,9 +37,19 @@ class PathCoverage {
   CoverageMask mask(const Curve& curve) const;
 
  private:
-  // Whether some segment is within tol of q, as the nearest-segment query would say.
-  bool covered(geometry::Point q, double tol) const;
+  // One sample's answer from the grid: whether some segment is within tol of q, as the
+  // nearest-segment query would say; the segment that covers it; and, when none in its cell
+  // does, how much farther than tol (less a margin) the nearest one is.
+  struct Scan {
+    bool covered = false;
+    uint64_t cell = 0;
+    uint32_t hit = UINT32_MAX;  // the covering segment, or none
+    double clear = 0.0;         // mm; > 0 only for an uncovered sample decided by the grid
+  };
+  Scan scan(geometry::Point q, double tol, uint32_t hint) const;
   bool exactly_covered(geometry::Point q, double tol) const;
+  // Debug builds: every sample as a scan of its cell alone, without the hint or the skip, says.
+  void validate_mask(const CoverageMask& mask, double tol) const;
   // Files the piece [a, b] of a segment in every cell within `grow` of its box; false when a
   // cell index would not fit.
   bool file(uint32_t segment, geometry::Point a, geometry::Point b, double grow);

@@ -99,6 +99,23 @@ geometry::Point Curve::drawn_point_at(double s) const {
   return ring_[i] + t * (ring_[j] - ring_[i]);
 }
 
+std::vector<geometry::Point> Curve::drawn_points(double step, size_t count) const {
+  std::vector<geometry::Point> out;
+  out.reserve(count);
+  size_t i = 0;
+  for (size_t k = 0; k < count; ++k) {
+    const double raw = step * static_cast<double>(k);
+    // fmod leaves s in [0, length) as it is; the walk needs s not to go back.
+    const double s = raw >= 0 && raw < length_ ? raw : wrap(raw);
+    if (s < start_[i]) i = edge_at(s);
+    while (i + 1 < start_.size() && start_[i + 1] <= s) ++i;  // edge_at's edge: the last starting at or before s
+    const size_t j = (i + 1) % ring_.size();
+    const double t = len_[i] > 0 ? (s - start_[i]) / len_[i] : 0.0;
+    out.push_back(ring_[i] + t * (ring_[j] - ring_[i]));
+  }
+  return out;
+}
+
 double Curve::theta_unwrapped(double s) const {
   const size_t n = ring_.size();
   const size_t i = edge_at(s);

@@ -24,6 +24,9 @@ class Curve {
   geometry::Point point_at(double s) const;
   // The drawn polyline at the same arc length, without fillets: what coverage is promised on.
   geometry::Point drawn_point_at(double s) const;
+  // drawn_point_at(k * step) for k = 0 .. count - 1, each the same point, walking the edges
+  // once instead of searching them for every point (the coverage samples of a loop).
+  std::vector<geometry::Point> drawn_points(double step, size_t count) const;
   // Heading, unwrapped: grows by +2pi per turn of a counter-clockwise loop.
   double heading_at(double s) const;
   // Mean curvature over [s - w, s + w]: the turning a blade sees between samples.

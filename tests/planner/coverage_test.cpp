@@ -67,3 +67,25 @@ TEST(Coverage, GridAnswersAsThePointSegmentDistances) {
   EXPECT_GT(covered, brute.size() / 4);
   EXPECT_LT(covered, brute.size() * 3 / 4);
 }
+
+// The coverage samples walk the edges once; each must be the point drawn_point_at gives, on
+// a ring with repeated vertices (zero-length edges) and samples landing on vertices.
+TEST(Coverage, SamplesWalkTheEdgesToTheSamePoints) {
+  const geometry::Polyline ring{{0, 0}, {10, 0}, {10, 0}, {10, 10}, {4, 10}, {4, 10}, {4, 10}, {0, 6}};
+  planner::PlannerConfig cfg;
+  const planner::Curve curve(ring, cfg.waste_tol, 0.5 * cfg.coverage_tol, cfg.corner_angle);
+  for (const size_t m : {16u, 17u, 250u, 1001u}) {
+    const double step = curve.length() / static_cast<double>(m);
+    const std::vector<geometry::Point> pts = curve.drawn_points(step, m);
+    ASSERT_EQ(pts.size(), m);
+    for (size_t k = 0; k < m; ++k) {
+      const geometry::Point want = curve.drawn_point_at(step * static_cast<double>(k));
+      EXPECT_EQ(pts[k].x, want.x) << "m " << m << " k " << k;
+      EXPECT_EQ(pts[k].y, want.y) << "m " << m << " k " << k;
+    }
+  }
+  // Past the end, as drawn_point_at wraps it.
+  const std::vector<geometry::Point> twice = curve.drawn_points(curve.length() / 8.0, 20);
+  EXPECT_EQ(twice[17].x, curve.drawn_point_at(17.0 * curve.length() / 8.0).x);
+  EXPECT_EQ(twice[17].y, curve.drawn_point_at(17.0 * curve.length() / 8.0).y);
+}
