@@ -280,7 +280,7 @@ void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width) {
 // unreachable reasons of 40 words each). Where the sum lies within kWrapExactPt of the
 // limit, the candidate line is measured whole, so every break falls where measuring each
 // candidate put it.
-std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width) {
+std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width, WordWidths* widths) {
   constexpr double kWrapExactPt = 1e-6;  // far above the rounding of a sum of advances
   std::vector<std::string> lines;
   std::string line, word;
@@ -288,7 +288,15 @@ std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width) {
   const double space_w = text_width(cr, " ");
   auto flush_word = [&] {
     if (word.empty()) return;
-    const double word_w = text_width(cr, word);
+    double word_w = 0.0;
+    if (!widths) {
+      word_w = text_width(cr, word);
+    } else if (const auto known = widths->find(word); known != widths->end()) {
+      word_w = known->second;
+    } else {
+      word_w = text_width(cr, word);
+      widths->emplace(word, word_w);
+    }
     if (line.empty()) {
       line = word;
       line_w = word_w;

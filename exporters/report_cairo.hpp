@@ -6,6 +6,7 @@
 #include <cairo.h>
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "exporters/cairo_text.hpp"
@@ -54,7 +55,11 @@ void arrowhead(cairo_t* cr, Point tip_at, Point u, double size, Rgb c);
 void arrows_along(cairo_t* cr, const Polyline& page, Rgb c, double size, double spacing, double min_len,
                   const Rect* keep = nullptr);
 void frame_box(cairo_t* cr, const Rect& r, Rgb c, double width);
-// Splits s into lines no wider than `width` at the current font.
-std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width);
+// Widths of words already measured, at one font face and size: a table's cells repeat their
+// words (the sheet's 600 unreachable reasons share most of theirs).
+using WordWidths = std::unordered_map<std::string, double>;
+// Splits s into lines no wider than `width` at the current font. `widths`, when given, must
+// have been filled at that font only.
+std::vector<std::string> wrap(cairo_t* cr, const std::string& s, double width, WordWidths* widths = nullptr);
 
 }  // namespace kerf::exporters::detail

@@ -39,7 +39,7 @@ class Table {
     std::vector<std::vector<std::string>> lines;
     size_t height = 1;
     for (size_t i = 0; i < cols_.size() && i < cells.size(); ++i) {
-      lines.push_back(wrap(cr_, cells[i], cols_[i].width - 6.0));
+      lines.push_back(wrap(cr_, cells[i], cols_[i].width - 6.0, &widths_));
       if (lines.back().empty()) lines.back().push_back("");
       height = std::max(height, lines.back().size());
     }
@@ -137,6 +137,7 @@ class Table {
   const ReportInput& in_;
   const DocumentHooks& hooks_;
   int& page_;
+  WordWidths widths_;  // at the rows' font, 7.5 pt regular
   std::vector<Column> cols_;
   std::string title_;
   double y_ = 0.0;

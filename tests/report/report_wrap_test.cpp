@@ -74,11 +74,14 @@ TEST(Wrap, BreaksWhereMeasuringEveryCandidateLineDoes) {
   std::mt19937 rng(20261224);
   std::uniform_real_distribution<double> width(10.0, 320.0);
   int multi_line = 0;
+  d::WordWidths widths;  // shared by every cell, as a table shares it
   for (int i = 0; i < 2000; ++i) {
     const std::string s = random_text(rng);
     const double w = width(rng);
     const std::vector<std::string> got = d::wrap(page.cr(), s, w);
-    EXPECT_EQ(got, by_measuring_each_candidate(page.cr(), s, w)) << "width " << w << ": " << s;
+    const std::vector<std::string> want = by_measuring_each_candidate(page.cr(), s, w);
+    EXPECT_EQ(got, want) << "width " << w << ": " << s;
+    EXPECT_EQ(d::wrap(page.cr(), s, w, &widths), want) << "with known widths, width " << w << ": " << s;
     multi_line += got.size() > 1;
   }
   EXPECT_GT(multi_line, 1000);  // the breaks were exercised, not only one-line cells
