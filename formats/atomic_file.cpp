@@ -122,11 +122,18 @@ void PendingFile::finish() {
 }
 
 void PendingFile::commit() {
+  commit_unsynced();
+  sync_folder(dir_);
+}
+
+void PendingFile::commit_unsynced() {
   finish();
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) give_up("cannot rename the temporary file into place");
   committed_ = true;
-  // Make the rename itself durable; the file is complete either way, so errors are ignored.
-  const int dfd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+}
+
+void sync_folder(const std::string& folder) {
+  const int dfd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     (void)::fsync(dfd);
     ::close(dfd);

@@ -42,8 +42,12 @@ class PendingFile {
 
   void write(std::string_view bytes);  // throws WriteError
   void finish();                       // syncs and closes: complete on disk, not yet in place
-  void commit();                       // finish(), then renames it over the target
+  void commit();                       // finish(), renames it over the target, syncs the folder
+  // As commit(), but the folder's sync is left to the caller (sync_folder): files put in
+  // place together in one folder need it once, not once each.
+  void commit_unsynced();
   const std::string& path() const { return path_; }
+  const std::string& folder() const { return dir_; }
 
  private:
   [[noreturn]] void give_up(const std::string& what);
@@ -51,6 +55,9 @@ class PendingFile {
   int fd_ = -1;
   bool committed_ = false;
 };
+
+// Makes the renames into `folder` durable; errors are ignored (the files are complete either way).
+void sync_folder(const std::string& folder);
 
 // Throws WriteError (the target untouched) when the file cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);

@@ -64,10 +64,13 @@ int render_rank(exporters::ReportFormat f) {
   return 3;
 }
 
+// Called by a render task with each output whose bytes it has just completed (may be empty).
+using Made = std::function<void(Output)>;
+
 // The tasks that render the chosen outputs' bytes into r, the longest first. Each reads only
 // the plan, the trajectory, the source and `report`, and writes only its own member of r.
 Tasks render_tasks(const std::string& input, const Settings& settings, const Outputs& outputs, Result& r,
-                   std::optional<exporters::ReportInput>& report) {
+                   std::optional<exporters::ReportInput>& report, const Made& made) {
   Tasks tasks;
   const std::vector<exporters::ReportFormat> formats = outputs.reports();
   if (!formats.empty()) report = exporters::report_input(r.plan, r.trajectory, r.source);
@@ -79,18 +82,24 @@ Tasks render_tasks(const std::string& input, const Settings& settings, const Out
   // The tasks outlive this function: they hold r, `report` and the caller's arguments by
   // reference, and what is local here by value.
   for (size_t i : order)
-    tasks.emplace_back([&r, &report, i, format = formats[i]] {
+    tasks.emplace_back([&r, &report, &made, i, format = formats[i]] {
       r.reports[i] = {format, exporters::render_report(*report, format)};
+      if (made) made(output_of(format));
     });
   if (outputs.has(Output::Gcode))
-    tasks.emplace_back([&r, &settings] { r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode); });
+    tasks.emplace_back([&r, &settings, &made] {
+      r.gcode = exporters::gcode_program(r.plan, r.trajectory, settings.gcode);
+      if (made) made(Output::Gcode);
+    });
   // plan.json's text is made even when not written: the viewer is drawn from it.
   if (outputs.has(Output::PlanJson) || outputs.has(Output::Viewer))
-    tasks.emplace_back([&r, &input, viewer = outputs.has(Output::Viewer)] {
+    tasks.emplace_back([&r, &input, &made, json = outputs.has(Output::PlanJson), viewer = outputs.has(Output::Viewer)] {
       r.plan_json = exporters::plan_json(r.plan, r.source);
+      if (made && json) made(Output::PlanJson);
       if (!viewer) return;
       const std::string where = std::filesystem::path(input).stem().string() + ".plan.json";
       r.viewer = view::render_view(view::make_view_input(view::parse_view_plan(r.plan_json, where), r.trajectory, std::nullopt));
+      if (made) made(Output::Viewer);
     });
   return tasks;
 }
@@ -105,31 +114,56 @@ std::function<void()> trajectory_file(const Result& r, const std::string& stem, 
   };
 }
 
+// A rendered output's file beside `stem`, and where its bytes are.
+struct FileOf {
+  Output output;
+  std::string path;
+  const std::string* bytes;
+};
+
+// The chosen outputs' files but the trajectory, in the order of kAllOutputs; r.reports must
+// have its size (one per report format) and keep it.
+std::vector<FileOf> files_of(const Result& r, const std::string& stem, const Outputs& outputs) {
+  std::vector<FileOf> files;
+  if (outputs.has(Output::Gcode)) files.push_back({Output::Gcode, stem + ".gcode", &r.gcode});
+  if (outputs.has(Output::PlanJson)) files.push_back({Output::PlanJson, stem + ".plan.json", &r.plan_json});
+  const std::vector<exporters::ReportFormat> formats = outputs.reports();
+  for (size_t i = 0; i < formats.size(); ++i)
+    files.push_back({output_of(formats[i]), stem + "." + exporters::extension(formats[i]), &r.reports[i].second});
+  if (outputs.has(Output::Viewer)) files.push_back({Output::Viewer, stem + ".html", &r.viewer});
+  return files;
+}
+
+// Makes one file whole under its temporary name.
+void make_file(const FileOf& f, FileSlot& slot) {
+  slot.emplace(f.path);
+  slot->write(*f.bytes);
+  slot->finish();
+}
+
 // The tasks that make the files of the rendered outputs beside `stem`, one slot each, in the
-// order of kAllOutputs; `slots` is sized here and must not move while they run.
+// order of files_of; `slots` is sized here and must not move while they run.
 Tasks rendered_files(const Result& r, const std::string& stem, const Outputs& outputs, std::vector<FileSlot>& slots) {
-  std::vector<std::pair<std::string, const std::string*>> files;
-  if (outputs.has(Output::Gcode)) files.emplace_back(stem + ".gcode", &r.gcode);
-  if (outputs.has(Output::PlanJson)) files.emplace_back(stem + ".plan.json", &r.plan_json);
-  for (const auto& [format, bytes] : r.reports) files.emplace_back(stem + "." + exporters::extension(format), &bytes);
-  if (outputs.has(Output::Viewer)) files.emplace_back(stem + ".html", &r.viewer);
+  const std::vector<FileOf> files = files_of(r, stem, outputs);
   slots = std::vector<FileSlot>(files.size());
   Tasks tasks;
-  for (size_t i = 0; i < files.size(); ++i)
-    tasks.emplace_back([path = files[i].first, bytes = files[i].second, &slot = slots[i]] {
-      slot.emplace(path);
-      slot->write(*bytes);
-      slot->finish();
-    });
+  for (size_t i = 0; i < files.size(); ++i) tasks.emplace_back([f = files[i], &slot = slots[i]] { make_file(f, slot); });
   return tasks;
 }
 
-// Puts every file made in place, in order. Only a failed rename (after every file is whole)
-// leaves some targets new and the rest as they were.
+// Puts every file made in place, in order, then makes the renames durable, each folder once
+// (a sync per file was 40 ms of the sheet's 0.6 s). Only a failed rename (after every file is
+// whole) leaves some targets new and the rest as they were.
 void commit(FileSlot& trajectory, std::vector<FileSlot>& files) {
-  if (trajectory) trajectory->commit();
-  for (FileSlot& f : files)
-    if (f) f->commit();
+  std::vector<std::string> folders;
+  auto put = [&folders](FileSlot& f) {
+    if (!f) return;
+    f->commit_unsynced();
+    if (std::find(folders.begin(), folders.end(), f->folder()) == folders.end()) folders.push_back(f->folder());
+  };
+  put(trajectory);
+  for (FileSlot& f : files) put(f);
+  for (const std::string& folder : folders) formats::sync_folder(folder);
 }
 
 // Read, plan and time: everything before the outputs.
@@ -205,7 +239,7 @@ Settings settings_for(const formats::ToolProfile& tool, const formats::RobotProf
 Result run(const std::string& input, const Settings& settings, const Outputs& outputs) {
   Result r = planned(input, settings);
   std::optional<exporters::ReportInput> report;
-  run_concurrently(render_tasks(input, settings, outputs, r, report), settings.output_threads);
+  run_concurrently(render_tasks(input, settings, outputs, r, report, Made{}), settings.output_threads);
   return r;
 }
 
@@ -221,16 +255,23 @@ void write_outputs(const Result& r, const std::string& stem, const Outputs& outp
 Result run_and_write(const std::string& input, const Settings& settings, const Outputs& outputs,
                      const std::string& stem) {
   Result r = planned(input, settings);
+  r.reports.resize(outputs.reports().size());
+  const std::vector<FileOf> files = files_of(r, stem, outputs);
+  std::vector<FileSlot> slots(files.size());
+  // Each file is made as soon as its bytes are: its write and flush overlap the renders still
+  // running, where making the files after every render left the sheet's 60 ms of flushes last.
+  const Made made = [&files, &slots](Output o) {
+    for (size_t i = 0; i < files.size(); ++i)
+      if (files[i].output == o) make_file(files[i], slots[i]);
+  };
   FileSlot trajectory;
   std::optional<exporters::ReportInput> report;
-  Tasks tasks = render_tasks(input, settings, outputs, r, report);
+  Tasks tasks = render_tasks(input, settings, outputs, r, report, made);
   // After the longest render, so that the two start together on two threads.
   if (outputs.has(Output::Trajectory))
     tasks.insert(tasks.begin() + (tasks.empty() ? 0 : 1), trajectory_file(r, stem, trajectory));
   run_concurrently(tasks, settings.output_threads);
-  std::vector<FileSlot> files;
-  run_concurrently(rendered_files(r, stem, outputs, files), settings.output_threads);
-  commit(trajectory, files);
+  commit(trajectory, slots);
   return r;
 }
 

@@ -6,8 +6,8 @@
 //      then adjust s.read, s.planner, s.timing as the options say;
 //   2. Result r = run(input, s, outputs);  (outputs: which files' bytes to make, may be empty)
 //   3. write_outputs(r, stem, outputs, s.output_threads) writes STEM.traj.csv, STEM.gcode, ...
-//   or, for 2 and 3 at once, run_and_write(input, s, outputs, stem), which writes the
-//   trajectory while the other outputs render (what kerf plan calls).
+//   or, for 2 and 3 at once, run_and_write(input, s, outputs, stem), which makes each file as
+//   soon as its bytes are rendered, while the other outputs render (what kerf plan calls).
 // The outputs are rendered, and their files made, side by side on s.output_threads threads
 // (concurrent.hpp): the same bytes as one after the other. Every file is made whole under a
 // temporary name first, and they are renamed into place only once all are complete.
@@ -87,8 +87,9 @@ Result run(const std::string& input, const Settings& settings, const Outputs& ou
 // with every target as it was (but after a failed rename, which is past every write).
 void write_outputs(const Result& result, const std::string& stem, const Outputs& outputs, unsigned threads = 1);
 
-// run() and write_outputs() in one, on settings.output_threads threads: the trajectory's file
-// is made while the other outputs render. Throws as both do, with every target as it was.
+// run() and write_outputs() in one, on settings.output_threads threads: each file is made
+// (under its temporary name) as soon as its bytes are, while the other outputs render, and all
+// are renamed into place at the end. Throws as both do, with every target as it was.
 Result run_and_write(const std::string& input, const Settings& settings, const Outputs& outputs,
                      const std::string& stem);
 
