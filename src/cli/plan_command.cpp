@@ -58,8 +58,10 @@ pipeline::Settings settings_of(const PlanArgs& args, const formats::ToolProfile&
   s.planner.pilot_hole_radius = args.pilot_hole_radius;
   if (args.tooth_pitch) s.planner.tooth_pitch = *args.tooth_pitch;
   s.timing.dt = args.dt;
-  // Each of the files planned at once renders its outputs on its share of the cores.
+  // Each of the files planned at once explains its unreachable stretches and renders its
+  // outputs on its share of the cores.
   s.output_threads = std::max(1u, pipeline::cores() / static_cast<unsigned>(std::min<size_t>(args.jobs, args.inputs.size())));
+  s.planner.threads = s.output_threads;
   return s;
 }
 

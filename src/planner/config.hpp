@@ -30,6 +30,9 @@ struct PlannerConfig {
   double tooth_pitch = -1.0;
   // Vertices turning more than this (radians) are corners, not flattened curve.
   double corner_angle = 0.1745;
+  // Threads that explain the unreachable stretches side by side (each with its own fork of
+  // the waste map); 1: the caller's alone. The plan is the same for any count.
+  unsigned threads = 1;
 };
 
 }  // namespace kerf::planner

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "planner/coverage.hpp"
 #include "planner/tuning.hpp"
@@ -232,21 +234,59 @@ Unreachable stretch_of(int loop, const Curve& c, const CoverageMask& mask, const
   return u;
 }
 
+// Why each stretch of every `threads`-th one from `first` is out of reach, and its remedy.
+void explain(std::vector<Unreachable>& found, size_t first, size_t threads, const std::vector<LoopToReport>& loops,
+             const WasteMap& waste, double rmin) {
+  for (size_t i = first; i < found.size(); i += threads) {
+    Unreachable& u = found[i];
+    const LoopToReport& loop = loops[static_cast<size_t>(u.loop)];
+    u.reason = why_unreachable(u, *loop.curve, *loop.sections, rmin);
+    propose_remedy(u, *loop.curve, waste, rmin);
+  }
+}
+
+// The stretches dealt out in turn, so that a run of costly ones (a part's holes, side by
+// side in the list) is shared; each thread but the caller's probes its own fork of the map.
+// The sheet of 200 parts spent 0.1 s here, a fifth of its plan end to end (docs/performance.md).
+void explain_side_by_side(std::vector<Unreachable>& found, const std::vector<LoopToReport>& loops,
+                          const WasteMap& waste, const PlannerConfig& cfg) {
+  const size_t threads = std::clamp<size_t>(cfg.threads, 1, std::max<size_t>(1, found.size()));
+  std::vector<WasteMap> forks;
+  for (size_t t = 1; t < threads; ++t) forks.push_back(waste.fork());
+  std::vector<std::exception_ptr> errors(threads);
+  std::vector<std::thread> workers;
+  for (size_t t = 1; t < threads; ++t)
+    workers.emplace_back([&, t] {
+      try {
+        explain(found, t, threads, loops, forks[t - 1], cfg.rmin);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  try {
+    explain(found, 0, threads, loops, waste, cfg.rmin);
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 }  // namespace
 
 void report_uncovered(Plan& plan, const std::vector<LoopToReport>& loops, const WasteMap& waste) {
   const PlannerConfig& cfg = plan.config;
+  // The coverage grid builds its tree when first asked: the masks stay on this thread.
   const PathCoverage coverage(plan.path, cfg);
+  std::vector<Unreachable> found;
   for (size_t li = 0; li < loops.size(); ++li) {
     const Curve& c = *loops[li].curve;
     const CoverageMask mask = coverage.mask(c);
-    for (const Stretch& st : uncovered_stretches(mask.covered)) {
-      Unreachable u = stretch_of(static_cast<int>(li), c, mask, st);
-      u.reason = why_unreachable(u, c, *loops[li].sections, cfg.rmin);
-      propose_remedy(u, c, waste, cfg.rmin);
-      plan.unreachable.push_back(std::move(u));
-    }
+    for (const Stretch& st : uncovered_stretches(mask.covered)) found.push_back(stretch_of(static_cast<int>(li), c, mask, st));
   }
+  explain_side_by_side(found, loops, waste, cfg);
+  for (Unreachable& u : found) plan.unreachable.push_back(std::move(u));
 }
 
 }  // namespace kerf::planner

@@ -13,23 +13,45 @@ namespace kerf::planner {
 using geometry::Point;
 using geometry::cgal::Segment;
 
-WasteMap::WasteMap(const geometry::Outline& target, double tol) : tol_(tol) {
+struct WasteMap::Edges {
+  EdgeIndex index;
+  std::vector<Edge> links;
+};
+
+namespace {
+
+std::vector<Segment> segments_of(const geometry::Outline& target) {
   std::vector<Segment> segs;
   size_t total = 0;
   for (const geometry::Loop& loop : target.loops) total += loop.points.size();
   segs.reserve(total);
-  edges_.reserve(total);
-  for (const geometry::Loop& loop : target.loops) {
-    const size_t n = loop.points.size(), first = segs.size();
-    for (size_t i = 0; i < n; ++i) {
-      segs.push_back({loop.points[i], loop.points[(i + 1) % n]});
-      edges_.push_back({first + (i + n - 1) % n, first + (i + 1) % n});
-    }
-  }
-  tree_ = std::make_unique<EdgeIndex>(std::move(segs));
-  grid_ = std::make_unique<DepthGrid>();
-  memo_ = std::make_unique<DepthMemo>();
+  for (const geometry::Loop& loop : target.loops)
+    for (size_t i = 0, n = loop.points.size(); i < n; ++i) segs.push_back({loop.points[i], loop.points[(i + 1) % n]});
+  return segs;
 }
+
+}  // namespace
+
+std::shared_ptr<const WasteMap::Edges> WasteMap::edges_of(const geometry::Outline& target) {
+  std::vector<Edge> links;  // in the order segments_of lists the edges
+  for (const geometry::Loop& loop : target.loops) {
+    const size_t n = loop.points.size(), first = links.size();
+    for (size_t i = 0; i < n; ++i) links.push_back({first + (i + n - 1) % n, first + (i + 1) % n});
+  }
+  return std::make_shared<const Edges>(Edges{EdgeIndex(segments_of(target)), std::move(links)});
+}
+
+WasteMap::WasteMap(const geometry::Outline& target, double tol) : WasteMap(edges_of(target), tol) {}
+
+WasteMap::WasteMap(std::shared_ptr<const Edges> edges, double tol)
+    : shared_(std::move(edges)),
+      tree_(&shared_->index),
+      grid_(std::make_unique<DepthGrid>()),
+      memo_(std::make_unique<DepthMemo>()),
+      edges_(&shared_->links),
+      tol_(tol) {}
+
+WasteMap WasteMap::fork() const { return WasteMap(shared_, tol_); }
 
 WasteMap::~WasteMap() = default;
 WasteMap::WasteMap(WasteMap&&) noexcept = default;
@@ -58,8 +80,8 @@ double WasteMap::exact_depth(Point q) const {
   const double to_a = geometry::distance(hit.point, s.a), to_b = geometry::distance(hit.point, s.b);
   if (to_a <= eps || to_b <= eps) {
     const bool at_start = to_a <= to_b;
-    const Segment& in = at_start ? segs[edges_[hit.index].prev] : s;
-    const Segment& out = at_start ? s : segs[edges_[hit.index].next];
+    const Segment& in = at_start ? segs[(*edges_)[hit.index].prev] : s;
+    const Segment& out = at_start ? s : segs[(*edges_)[hit.index].next];
     const bool convex = geometry::cross(in.b - in.a, out.b - out.a) > 0;
     inside = convex ? (left_of(in) && left_of(out)) : (left_of(in) || left_of(out));
   } else {

@@ -15,13 +15,17 @@ class EdgeIndex;
 class DepthGrid;
 class DepthMemo;
 
-// Not thread-safe: probes fill a cache (one plan, one thread).
+// Not thread-safe: probes fill a cache (one map, one thread). A second thread probes a
+// fork(), which shares the edges and answers the same.
 class WasteMap {
  public:
   // `tol`: how far a path may graze into material (mm) before it counts as entering it.
   WasteMap(const geometry::Outline& target, double tol);
   ~WasteMap();
   WasteMap(WasteMap&&) noexcept;
+  // A map over the same edges (shared, not copied) with empty caches of its own. Its answers
+  // are this map's: a cache holds what a query computes, and changes no answer.
+  WasteMap fork() const;
 
   // Distance to the nearest boundary, positive inside material, negative in waste (mm).
   double depth(geometry::Point q) const;
@@ -61,10 +65,14 @@ class WasteMap {
   struct Edge {
     size_t prev, next;  // neighbouring edges in the same loop
   };
-  std::unique_ptr<EdgeIndex> tree_;  // the target's edges
+  struct Edges;
+  static std::shared_ptr<const Edges> edges_of(const geometry::Outline& target);
+  WasteMap(std::shared_ptr<const Edges> edges, double tol);
+  std::shared_ptr<const Edges> shared_;  // the target's edges and their neighbours, never changed
+  const EdgeIndex* tree_ = nullptr;      // shared_'s index
   std::unique_ptr<DepthGrid> grid_;  // caches of exact depths: filled by const probes
   std::unique_ptr<DepthMemo> memo_;
-  std::vector<Edge> edges_;
+  const std::vector<Edge>* edges_ = nullptr;  // shared_'s neighbours
   double tol_;
   mutable std::vector<std::vector<size_t>> middle_out_;  // probe orders by count, made once
   // Scratch of probes_in_waste and test_segment, kept so that a probe allocates nothing.

@@ -39,3 +39,6 @@ kerf_test(kerf_noisy_start_test SOURCES noisy_start_test.cpp DEPS kerf_planner k
 
 # The link search with its leg memo answers as without it.
 kerf_test(kerf_connect_test SOURCES connect_test.cpp DEPS kerf_planner)
+
+# Unreachable stretches explained side by side are those explained on one thread.
+kerf_test(kerf_unreachable_test SOURCES unreachable_test.cpp DEPS kerf_planner)
