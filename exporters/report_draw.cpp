@@ -205,8 +205,10 @@ void draw_document(cairo_t* cr, const ReportInput& in, bool all_pages, const Doc
     for (size_t i = 0; i < in.parts.size(); ++i) {
       hooks.next_page();
       ++page;
-      const std::string what = "part " + std::to_string(i + 1) + " of " + std::to_string(in.parts.size());
-      if (hooks.bookmark) hooks.bookmark("Part " + std::to_string(i + 1), page);
+      // The part's id as the parts table, plan.json and kerf info give it (from 0), then its place.
+      const std::string what =
+          "part " + std::to_string(i) + " (" + std::to_string(i + 1) + " of " + std::to_string(in.parts.size()) + ")";
+      if (hooks.bookmark) hooks.bookmark("Part " + std::to_string(i), page);
       draw_map_page(cr, in, bounds, part_frame(in, in.parts[i]), what, page, true, {}, false, nullptr, form);
     }
   hooks.next_page();

@@ -98,7 +98,7 @@ class Table {
 
   void first_page() {
     page_start(cr_);
-    page_header(cr_, in_, "sections and stretches", page_);
+    page_header(cr_, in_, "tables", page_);  // each table names itself, and "(continued)" on a new page
     y_ = kMapTop - 20.0;
   }
 

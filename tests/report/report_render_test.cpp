@@ -253,8 +253,9 @@ TEST_F(ReportRender, SeveralPartsGetAPageEach) {
   const int pages = pdf_pages(pdf);
   EXPECT_GE(pages, 4);  // overview, part 1, part 2, tables
   const std::string all = pdf_text(pdf);
-  EXPECT_NE(all.find("part 1 of 2"), std::string::npos);
-  EXPECT_NE(all.find("part 2 of 2"), std::string::npos);
+  // Named by the id the parts table gives (from 0), then counted.
+  EXPECT_NE(all.find("part 0 (1 of 2)"), std::string::npos);
+  EXPECT_NE(all.find("part 1 (2 of 2)"), std::string::npos);
   EXPECT_NE(all.find("2 parts"), std::string::npos);
 }
 
@@ -283,9 +284,11 @@ TEST_F(ReportRender, ManyPartsGetATableNotAPageEach) {
   const std::string at_limit = pdf_of(synthetic_parts(most), "at_limit");
   const std::string past_limit = pdf_of(synthetic_parts(most + 1), "past_limit");
   // At the limit, a page per part; past it, none, and the parts table lists every part.
-  EXPECT_NE(pdf_text(at_limit).find("part " + std::to_string(most) + " of " + std::to_string(most)), std::string::npos);
+  EXPECT_NE(pdf_text(at_limit).find("part " + std::to_string(most - 1) + " (" + std::to_string(most) + " of " +
+                                    std::to_string(most) + ")"),
+            std::string::npos);
   const std::string past = pdf_text(past_limit);
-  EXPECT_EQ(past.find("part 1 of"), std::string::npos);
+  EXPECT_EQ(past.find("(1 of"), std::string::npos);
   EXPECT_LT(pdf_pages(past_limit) + static_cast<int>(most) - 5, pdf_pages(at_limit));
   EXPECT_NE(past.find("Parts"), std::string::npos);
   EXPECT_EQ(count_of(past, "100.0 x 100.0"), most + 1) << "a row per part, with its size";
