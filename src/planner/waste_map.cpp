@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <utility>
 
 #include "geometry/invariant.hpp"
 #include "planner/depth_grid.hpp"
@@ -14,6 +16,7 @@ using geometry::Point;
 using geometry::cgal::Segment;
 
 struct WasteMap::Edges {
+  Edges(std::vector<Segment> segs, std::vector<Edge> l) : index(std::move(segs)), links(std::move(l)) {}
   EdgeIndex index;
   std::vector<Edge> links;
 };
@@ -38,7 +41,7 @@ std::shared_ptr<const WasteMap::Edges> WasteMap::edges_of(const geometry::Outlin
     const size_t n = loop.points.size(), first = links.size();
     for (size_t i = 0; i < n; ++i) links.push_back({first + (i + n - 1) % n, first + (i + 1) % n});
   }
-  return std::make_shared<const Edges>(Edges{EdgeIndex(segments_of(target)), std::move(links)});
+  return std::make_shared<const Edges>(segments_of(target), std::move(links));  // built in place
 }
 
 WasteMap::WasteMap(const geometry::Outline& target, double tol) : WasteMap(edges_of(target), tol) {}
