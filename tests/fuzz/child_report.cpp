@@ -86,6 +86,25 @@ Owner first_owner(const std::string& report, const std::string& source_dir) {
   return Owner::Unknown;
 }
 
+// Whether the frame the signal interrupted, the first below print_stack_and_die and the C
+// library's signal frame, waits on a lock of the sanitizer runtime
+// ("__sanitizer::StackDepotBase<...>::lock", "__sanitizer::SpinMutex::LockSlow").
+bool stopped_in_runtime_lock(const std::string& report) {
+  std::istringstream lines(report);
+  bool below_handler = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (!is_frame(line)) continue;
+    if (!below_handler) {
+      below_handler = line.find("print_stack_and_die") != std::string::npos;
+      continue;
+    }
+    if (line.find("libc.so") != std::string::npos) continue;
+    return line.find(" in __sanitizer::") != std::string::npos &&
+           (line.find("::lock(") != std::string::npos || line.find("Lock") != std::string::npos);
+  }
+  return false;
+}
+
 }  // namespace
 
 ChildReports::ChildReports() {
@@ -117,6 +136,7 @@ ChildReport ChildReports::take() const {
     fs::remove(entry.path(), ec);
   }
   r.owner = first_owner(r.text, KERF_SOURCE_DIR);
+  r.in_runtime_lock = stopped_in_runtime_lock(r.text);
   return r;
 }
 

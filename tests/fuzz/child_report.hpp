@@ -20,6 +20,10 @@ enum class Owner { Unknown, Assimp, Kerf };
 struct ChildReport {
   Owner owner = Owner::Unknown;
   std::string text;  // every report the child left, for the log
+  // Stopped by a signal while waiting on one of the sanitizer runtime's own locks (its stack
+  // depot's, its allocator's): a lock no code of the child's one thread holds, so whatever
+  // frames lie beneath, the child was stuck, not running them.
+  bool in_runtime_lock = false;
 };
 
 class ChildReports {

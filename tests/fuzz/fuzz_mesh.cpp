@@ -99,6 +99,7 @@ std::string read_in_child(const std::string& input) {
 struct Tally {
   size_t inputs = 0, crashed = 0, aborted = 0, cpu = 0, memory = 0, wall = 0, report = 0, no_stack = 0;
   size_t read_again = 0;  // stopped at the CPU limit in kerf's code, read again (kRetryCpuSeconds)
+  size_t stuck_in_runtime = 0;  // read again stuck on a sanitizer runtime lock, read a third time
 
   void count(ChildStatus status, Owner owner) {
     if (owner == Owner::Unknown && status != ChildStatus::OutOfMemory) ++no_stack;
@@ -119,10 +120,11 @@ void print_tally() {
   std::fprintf(stderr,
                "fuzz_mesh: %zu inputs; the reading child died in assimp on %zu: %zu crashed, %zu aborted, "
                "%zu at the CPU limit, %zu at the memory limit, %zu at the wall limit, %zu by a sanitizer "
-               "report (%zu of these left no stack); %zu read again after a stop at the CPU limit in kerf's code\n",
+               "report (%zu of these left no stack); %zu read again after a stop at the CPU limit in kerf's code, "
+               "%zu of them a third time after being stuck on a sanitizer runtime lock\n",
                tally.inputs, tally.crashed + tally.aborted + tally.cpu + tally.memory + tally.wall + tally.report,
                tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack,
-               tally.read_again);
+               tally.read_again, tally.stuck_in_runtime);
 }
 
 [[noreturn]] void kerf_failed(const std::string& what, const std::string& report) {
@@ -143,6 +145,16 @@ void read_isolated(const std::string& input) {
   if (r.status != ChildStatus::Done) report = reports.take();
   if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf) {
     ++tally.read_again;
+    r = again.run(input);
+    report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports.take();
+  }
+  // A child stuck on the sanitizer runtime's own lock was not running kerf's code, whatever
+  // the frames beneath: the input is read once more, in a child started afresh (the stuck one
+  // is gone). Set by crash-2047fb1a (fuzz_mesh on 97b20c1): the child reading it again spent
+  // its 2 s spinning in StackDepotBase::lock under an allocation of encode_error; alone, and
+  // in a replay of the whole corpus, it reads in 25 ms (docs/fuzzing.md, the last stop).
+  if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf && report.in_runtime_lock) {
+    ++tally.stuck_in_runtime;
     r = again.run(input);
     report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports.take();
   }
