@@ -110,7 +110,7 @@ bool PathCoverage::file(uint32_t segment, Point a, Point b, double grow) {
 }
 
 bool PathCoverage::exactly_covered(Point q, double tol) const {
-  if (!tree_) tree_ = std::make_unique<geometry::cgal::SegmentTree>(segs_);
+  std::call_once(tree_built_, [this] { tree_ = std::make_unique<geometry::cgal::SegmentTree>(segs_); });
   return tree_->nearest(q).distance <= tol;
 }
 

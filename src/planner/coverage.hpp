@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "geometry/cgal/segment_tree.hpp"
@@ -26,8 +27,9 @@ struct CoverageMask {
 // the same one (docs/performance.md). The path's segments sit in a bucket grid of cells about
 // the tolerance wide, so a sample looks only at the few segments near it; the nearest-segment
 // tree, which decides the rare sample within rounding of the tolerance, is built only then.
-// Usage: PathCoverage cov(path, cfg); then cov.mask(curve) for every loop. It does not follow
-// later changes to the path.
+// Usage: PathCoverage cov(path, cfg); then cov.mask(curve) for every loop, from any number of
+// threads at once (the tree is built once, by whichever asks first). It does not follow later
+// changes to the path.
 class PathCoverage {
  public:
   PathCoverage(const std::vector<PathRun>& path, const PlannerConfig& cfg);
@@ -65,6 +67,7 @@ class PathCoverage {
   double cell_ = 0.0;
   bool gridded_ = false;  // false: every sample asks the tree
   mutable std::unique_ptr<geometry::cgal::SegmentTree> tree_;  // built when first needed
+  mutable std::once_flag tree_built_;
   PlannerConfig cfg_;
 };
 

@@ -234,58 +234,71 @@ Unreachable stretch_of(int loop, const Curve& c, const CoverageMask& mask, const
   return u;
 }
 
-// Why each stretch of every `threads`-th one from `first` is out of reach, and its remedy.
-void explain(std::vector<Unreachable>& found, size_t first, size_t threads, const std::vector<LoopToReport>& loops,
-             const WasteMap& waste, double rmin) {
-  for (size_t i = first; i < found.size(); i += threads) {
-    Unreachable& u = found[i];
-    const LoopToReport& loop = loops[static_cast<size_t>(u.loop)];
-    u.reason = why_unreachable(u, *loop.curve, *loop.sections, rmin);
-    propose_remedy(u, *loop.curve, waste, rmin);
-  }
-}
-
-// The stretches dealt out in turn, so that a run of costly ones (a part's holes, side by
-// side in the list) is shared; each thread but the caller's probes its own fork of the map.
-// The sheet of 200 parts spent 0.1 s here, a fifth of its plan end to end (docs/performance.md).
-void explain_side_by_side(std::vector<Unreachable>& found, const std::vector<LoopToReport>& loops,
-                          const WasteMap& waste, const PlannerConfig& cfg) {
-  const size_t threads = std::clamp<size_t>(cfg.threads, 1, std::max<size_t>(1, found.size()));
-  std::vector<WasteMap> forks;
-  for (size_t t = 1; t < threads; ++t) forks.push_back(waste.fork());
+// Runs work(t) for t = 0 .. threads - 1, t = 0 on the caller's thread and each other on its
+// own; rethrows the first thread's exception, in t's order, once all have ended.
+template <class Work>
+void side_by_side(size_t threads, Work&& work) {
   std::vector<std::exception_ptr> errors(threads);
+  auto run = [&](size_t t) {
+    try {
+      work(t);
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
   std::vector<std::thread> workers;
-  for (size_t t = 1; t < threads; ++t)
-    workers.emplace_back([&, t] {
-      try {
-        explain(found, t, threads, loops, forks[t - 1], cfg.rmin);
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    });
-  try {
-    explain(found, 0, threads, loops, waste, cfg.rmin);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
+  for (size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
+  run(0);
   for (std::thread& w : workers) w.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// The uncovered stretches of every loop, in loop order; the loops dealt out in turn.
+std::vector<Unreachable> uncovered(const PathCoverage& coverage, const std::vector<LoopToReport>& loops, size_t threads) {
+  std::vector<std::vector<Unreachable>> of_loop(loops.size());
+  side_by_side(std::min(threads, std::max<size_t>(1, loops.size())), [&](size_t t) {
+    const size_t step = std::min(threads, std::max<size_t>(1, loops.size()));
+    for (size_t li = t; li < loops.size(); li += step) {
+      const Curve& c = *loops[li].curve;
+      const CoverageMask mask = coverage.mask(c);
+      for (const Stretch& st : uncovered_stretches(mask.covered))
+        of_loop[li].push_back(stretch_of(static_cast<int>(li), c, mask, st));
+    }
+  });
+  std::vector<Unreachable> found;
+  for (std::vector<Unreachable>& us : of_loop)
+    for (Unreachable& u : us) found.push_back(std::move(u));
+  return found;
+}
+
+// Why each stretch is out of reach, and its remedy; the stretches dealt out in turn, so that
+// a run of costly ones (a part's holes, side by side in the list) is shared, each thread but
+// the caller's probing its own fork of the map. The sheet of 200 parts spent 0.1 s here, a
+// fifth of its plan end to end (docs/performance.md).
+void explain(std::vector<Unreachable>& found, const std::vector<LoopToReport>& loops, const WasteMap& waste,
+             const PlannerConfig& cfg) {
+  const size_t threads = std::clamp<size_t>(cfg.threads, 1, std::max<size_t>(1, found.size()));
+  std::vector<WasteMap> forks;
+  for (size_t t = 1; t < threads; ++t) forks.push_back(waste.fork());
+  side_by_side(threads, [&](size_t t) {
+    const WasteMap& map = t == 0 ? waste : forks[t - 1];
+    for (size_t i = t; i < found.size(); i += threads) {
+      Unreachable& u = found[i];
+      const LoopToReport& loop = loops[static_cast<size_t>(u.loop)];
+      u.reason = why_unreachable(u, *loop.curve, *loop.sections, cfg.rmin);
+      propose_remedy(u, *loop.curve, map, cfg.rmin);
+    }
+  });
 }
 
 }  // namespace
 
 void report_uncovered(Plan& plan, const std::vector<LoopToReport>& loops, const WasteMap& waste) {
   const PlannerConfig& cfg = plan.config;
-  // The coverage grid builds its tree when first asked: the masks stay on this thread.
   const PathCoverage coverage(plan.path, cfg);
-  std::vector<Unreachable> found;
-  for (size_t li = 0; li < loops.size(); ++li) {
-    const Curve& c = *loops[li].curve;
-    const CoverageMask mask = coverage.mask(c);
-    for (const Stretch& st : uncovered_stretches(mask.covered)) found.push_back(stretch_of(static_cast<int>(li), c, mask, st));
-  }
-  explain_side_by_side(found, loops, waste, cfg);
+  std::vector<Unreachable> found = uncovered(coverage, loops, std::max(1u, cfg.threads));
+  explain(found, loops, waste, cfg);
   for (Unreachable& u : found) plan.unreachable.push_back(std::move(u));
 }
 

@@ -20,9 +20,9 @@ struct LoopToReport {
 };
 
 // Appends an Unreachable to plan.unreachable for every uncovered stretch of every loop, in
-// loop order. The stretches are found on the caller's thread, then explained (reason and
-// remedy) on plan.config.threads threads: the same stretches, reasons and remedies for any
-// count. Rethrows what an explanation threw (the caller's thread's first) once all have ended.
+// loop order. The loops' coverage, then the stretches' explanations (reason and remedy), are
+// dealt out over plan.config.threads threads: the same stretches, reasons and remedies for any
+// count. Rethrows what a thread threw (the caller's first) once all have ended.
 void report_uncovered(Plan& plan, const std::vector<LoopToReport>& loops, const WasteMap& waste);
 
 }  // namespace kerf::planner
