@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "geometry/cgal/segment_tree.hpp"
-#include "planner/tuning.hpp"
 #include "geometry/invariant.hpp"
-#include "planner/validate.hpp"
+#include "planner/tuning.hpp"
 
 namespace kerf::planner {
 namespace {
@@ -121,14 +121,20 @@ bool PathCoverage::exactly_covered(Point q, double tol) const {
 //  - every segment of the cell beyond tol + kDecidedMm: uncovered, and `scan.clear` says by
 //    how much, for the samples after it;
 //  - else, within rounding of tol: the tree decides.
+std::optional<uint64_t> PathCoverage::cell_at(Point q) const {
+  const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
+  if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) return std::nullopt;
+  return cell_key(fx, fy);
+}
+
 PathCoverage::Scan PathCoverage::scan(Point q, double tol, uint32_t hint) const {
   Scan out;
-  const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
-  if (!(std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex)) {
+  const std::optional<uint64_t> cell = cell_at(q);
+  if (!cell) {
     out.covered = exactly_covered(q, tol);
     return out;
   }
-  out.cell = cell_key(fx, fy);
+  out.cell = *cell;
   if (hint < segs_.size() && segment_distance(q, segs_[hint]) <= tol - kDecidedMm) {
     out.covered = true;
     out.hit = hint;
@@ -164,11 +170,9 @@ CoverageMask PathCoverage::mask(const Curve& curve) const {
   Scan last;
   for (size_t k = 0; k < mask.covered.size(); ++k) {
     const Point q = mask.at[k];
-    if (last.clear > 0 && k > 0) {
+    if (last.clear > 0) {  // the sample before was found uncovered by the grid
       last.clear -= geometry::distance(q, mask.at[k - 1]) + kSlackPerStepMm;
-      const double fx = std::floor(q.x / cell_), fy = std::floor(q.y / cell_);
-      if (last.clear > 0 && std::abs(fx) < kMaxIndex && std::abs(fy) < kMaxIndex && cell_key(fx, fy) == last.cell)
-        continue;  // uncovered, as the scan would say
+      if (last.clear > 0 && cell_at(q) == last.cell) continue;  // uncovered, as the scan would say
     }
     last = scan(q, tol, last.hit);
     mask.covered[k] = last.covered;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "geometry/cgal/segment_tree.hpp"
@@ -49,6 +50,7 @@ class PathCoverage {
     double clear = 0.0;         // mm; > 0 only for an uncovered sample decided by the grid
   };
   Scan scan(geometry::Point q, double tol, uint32_t hint) const;
+  std::optional<uint64_t> cell_at(geometry::Point q) const;  // q's grid cell; none past 32-bit indices
   bool exactly_covered(geometry::Point q, double tol) const;
   // Debug builds: every sample as a scan of its cell alone, without the hint or the skip, says.
   void validate_mask(const CoverageMask& mask, double tol) const;

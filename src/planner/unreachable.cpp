@@ -257,8 +257,8 @@ void side_by_side(size_t threads, Work&& work) {
 // The uncovered stretches of every loop, in loop order; the loops dealt out in turn.
 std::vector<Unreachable> uncovered(const PathCoverage& coverage, const std::vector<LoopToReport>& loops, size_t threads) {
   std::vector<std::vector<Unreachable>> of_loop(loops.size());
-  side_by_side(std::min(threads, std::max<size_t>(1, loops.size())), [&](size_t t) {
-    const size_t step = std::min(threads, std::max<size_t>(1, loops.size()));
+  const size_t step = std::clamp<size_t>(threads, 1, std::max<size_t>(1, loops.size()));
+  side_by_side(step, [&](size_t t) {
     for (size_t li = t; li < loops.size(); li += step) {
       const Curve& c = *loops[li].curve;
       const CoverageMask mask = coverage.mask(c);

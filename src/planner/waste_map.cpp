@@ -47,32 +47,27 @@ std::shared_ptr<const WasteMap::Edges> WasteMap::edges_of(const geometry::Outlin
 WasteMap::WasteMap(const geometry::Outline& target, double tol) : WasteMap(edges_of(target), tol) {}
 
 WasteMap::WasteMap(std::shared_ptr<const Edges> edges, double tol)
-    : shared_(std::move(edges)),
-      tree_(&shared_->index),
-      grid_(std::make_unique<DepthGrid>()),
-      memo_(std::make_unique<DepthMemo>()),
-      edges_(&shared_->links),
-      tol_(tol) {}
+    : edges_(std::move(edges)), grid_(std::make_unique<DepthGrid>()), memo_(std::make_unique<DepthMemo>()), tol_(tol) {}
 
-WasteMap WasteMap::fork() const { return WasteMap(shared_, tol_); }
+WasteMap WasteMap::fork() const { return WasteMap(edges_, tol_); }
 
 WasteMap::~WasteMap() = default;
 WasteMap::WasteMap(WasteMap&&) noexcept = default;
 
 double WasteMap::clearance(Point q) const {
-  if (tree_->empty()) return INFINITY;
-  return tree_->nearest(q).distance;
+  if (edges_->index.empty()) return INFINITY;
+  return edges_->index.nearest(q).distance;
 }
 
 double WasteMap::depth(Point q) const {
-  if (tree_->empty()) return -INFINITY;
+  if (edges_->index.empty()) return -INFINITY;
   return memo_->get(q, [this](Point p) { return exact_depth(p); });
 }
 
 double WasteMap::exact_depth(Point q) const {
-  const auto hit = tree_->nearest(q);
+  const auto hit = edges_->index.nearest(q);
   if (hit.distance == 0.0) return 0.0;
-  const auto& segs = tree_->segments();
+  const auto& segs = edges_->index.segments();
   const Segment& s = segs[hit.index];
   // Material lies left of every edge (outer loops CCW, holes CW). Near a vertex the side
   // is decided by both edges meeting there: convex corners need both, reflex either.
@@ -83,8 +78,8 @@ double WasteMap::exact_depth(Point q) const {
   const double to_a = geometry::distance(hit.point, s.a), to_b = geometry::distance(hit.point, s.b);
   if (to_a <= eps || to_b <= eps) {
     const bool at_start = to_a <= to_b;
-    const Segment& in = at_start ? segs[(*edges_)[hit.index].prev] : s;
-    const Segment& out = at_start ? s : segs[(*edges_)[hit.index].next];
+    const Segment& in = at_start ? segs[edges_->links[hit.index].prev] : s;
+    const Segment& out = at_start ? s : segs[edges_->links[hit.index].next];
     const bool convex = geometry::cross(in.b - in.a, out.b - out.a) > 0;
     inside = convex ? (left_of(in) && left_of(out)) : (left_of(in) || left_of(out));
   } else {
@@ -98,7 +93,7 @@ double WasteMap::exact_depth(Point q) const {
 constexpr double kBoundMargin = 1e-6;
 
 WasteMap::DepthBounds WasteMap::depth_bounds(Point q, double level) const {
-  if (tree_->empty()) return {-INFINITY, -INFINITY};
+  if (edges_->index.empty()) return {-INFINITY, -INFINITY};
   if (const double* d = memo_->find(q)) return {*d, *d};  // known: no cell to fill
   const DepthGrid::Bound b =
       grid_->bound(q, level - kBoundMargin, level + kBoundMargin, [this](Point c) { return depth(c); });
@@ -108,7 +103,7 @@ WasteMap::DepthBounds WasteMap::depth_bounds(Point q, double level) const {
 }
 
 double WasteMap::depth_at_most(Point q, double below) const {
-  if (tree_->empty()) return -INFINITY;
+  if (edges_->index.empty()) return -INFINITY;
   if (const double* d = memo_->find(q)) return *d;
   const DepthGrid::Bound b =
       grid_->bound(q, below - kBoundMargin, INFINITY, [this](Point c) { return depth(c); });
@@ -121,21 +116,21 @@ bool WasteMap::segment_in_waste(Point a, Point b, bool an_end_in_waste) const {
 }
 
 WasteMap::SegmentTest WasteMap::test_segment(Point a, Point b, bool an_end_in_waste) const {
-  if (tree_->empty()) return {true, true};
+  if (edges_->index.empty()) return {true, true};
   // Split [a, b] where it meets the boundary; each piece lies on one side, so its midpoint
   // decides. Contacts closer than tol to an end do not split (paths start and end on L).
   const Point d = b - a;
   const double len2 = geometry::dot(d, d);
   // Both lists in buffers kept between calls: no allocation per chord.
   std::vector<size_t>& met = met_;
-  tree_->intersected(a, b, met);
+  edges_->index.intersected(a, b, met);
   // No edge met (touching counts): one piece, on the side of its ends.
   if (met.empty() && an_end_in_waste) return {true, true};
   std::vector<double>& cuts = cuts_;
   cuts.assign({0.0, 1.0});
   if (len2 > 0) {
     for (size_t k : met) {
-      const Segment& e = tree_->segments()[k];
+      const Segment& e = edges_->index.segments()[k];
       const Point f = e.b - e.a;
       const double den = geometry::cross(d, f);
       if (std::abs(den) > 1e-12 * std::sqrt(len2 * geometry::dot(f, f))) {

@@ -68,11 +68,9 @@ class WasteMap {
   struct Edges;
   static std::shared_ptr<const Edges> edges_of(const geometry::Outline& target);
   WasteMap(std::shared_ptr<const Edges> edges, double tol);
-  std::shared_ptr<const Edges> shared_;  // the target's edges and their neighbours, never changed
-  const EdgeIndex* tree_ = nullptr;      // shared_'s index
+  std::shared_ptr<const Edges> edges_;  // the target's edges and their neighbours, never changed
   std::unique_ptr<DepthGrid> grid_;  // caches of exact depths: filled by const probes
   std::unique_ptr<DepthMemo> memo_;
-  const std::vector<Edge>* edges_ = nullptr;  // shared_'s neighbours
   double tol_;
   mutable std::vector<std::vector<size_t>> middle_out_;  // probe orders by count, made once
   // Scratch of probes_in_waste and test_segment, kept so that a probe allocates nothing.
