@@ -3,6 +3,8 @@
 #include <sanitizer/common_interface_defs.h>
 #include <signal.h>
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,10 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The signals whose default action ends the child, and which print its stack first.
+constexpr int kDeathSignals[] = {SIGABRT, SIGXCPU, SIGILL, SIGFPE, SIGTRAP};
+
+// Each death signal is blocked while any of them is handled (prepare_child): a second one in
+// the handler, such as the CPU timer's SIGXCPU while an abort's stack is symbolized, would run
+// the handler again inside the symbolizer and wait forever on its lock. Set by a replay of
+// fuzz_mesh's corpus (2026-12-24): 12 of its 2208 inputs, each an assimp abort with the timer
+// firing while the first handler started llvm-symbolizer, each ended only by the wall limit,
+// and 90 s of the replay's 190 s went to them.
 extern "C" void print_stack_and_die(int signal) {
   __sanitizer_print_stack_trace();
-  ::signal(signal, SIG_DFL);
-  ::raise(signal);
+  for (const int s : kDeathSignals) ::signal(s, SIG_DFL);
+  ::raise(signal);  // delivered, now with its default action, when the handler returns
 }
 
 extern "C" void no_death_callback() {}
@@ -105,7 +116,36 @@ bool stopped_in_runtime_lock(const std::string& report) {
   return false;
 }
 
+// The process ids of this process's children that are llvm-symbolizer.
+std::vector<pid_t> symbolizers() {
+  std::vector<pid_t> found;
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator("/proc/self/task", ec)) {
+    std::ifstream children(task.path() / "children");
+    for (pid_t pid = 0; children >> pid;) {
+      std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+      std::string name;
+      if (std::getline(comm, name) && name.rfind("llvm-symbolizer", 0) == 0) found.push_back(pid);
+    }
+  }
+  return found;
+}
+
 }  // namespace
+
+void ChildReports::share_symbolizer() const {
+  char where[256];  // the answer is not needed: asking starts the symbolizer
+  __sanitizer_symbolize_pc(reinterpret_cast<void*>(&symbolizers), "%p %F %L", where, sizeof where);
+}
+
+void ChildReports::restart_symbolizer() const {
+  for (const pid_t pid : symbolizers()) {
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+  }
+  share_symbolizer();  // the sanitizer finds its symbolizer gone and starts another
+}
 
 ChildReports::ChildReports() {
   std::string pattern = (fs::temp_directory_path() / "kerf-fuzz-child.XXXXXX").string();
@@ -120,7 +160,12 @@ ChildReports::~ChildReports() {
 void ChildReports::prepare_child() const {
   if (!dir_.empty()) __sanitizer_set_report_path((dir_ + "/report").c_str());
   __sanitizer_set_death_callback(no_death_callback);
-  for (int s : {SIGABRT, SIGXCPU, SIGILL, SIGFPE, SIGTRAP}) ::signal(s, print_stack_and_die);
+  struct sigaction print{};
+  print.sa_handler = print_stack_and_die;
+  print.sa_flags = SA_RESTART;
+  sigemptyset(&print.sa_mask);
+  for (const int s : kDeathSignals) sigaddset(&print.sa_mask, s);
+  for (const int s : kDeathSignals) ::sigaction(s, &print, nullptr);
   for (int s : {SIGINT, SIGTERM, SIGALRM, SIGUSR1, SIGUSR2, SIGXFSZ}) ::signal(s, SIG_DFL);
 }
 

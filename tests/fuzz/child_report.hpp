@@ -41,6 +41,16 @@ class ChildReports {
   // In the parent: reads and removes the reports the last child left.
   ChildReport take() const;
 
+  // In the parent, before the first child: starts the sanitizers' llvm-symbolizer here, so
+  // that every child forked later prints its stack through that one process instead of
+  // starting its own (a fresh one per dying child took a third of fuzz_mesh's time). The
+  // children use it one at a time, as the parent waits for each.
+  void share_symbolizer() const;
+  // In the parent, after it killed a child with SIGKILL: that child may have been halfway
+  // through a question to the shared symbolizer, whose rest of the answer the next child
+  // would read as its own; the symbolizer is ended and a fresh one started.
+  void restart_symbolizer() const;
+
  private:
   std::string dir_;
 };

@@ -132,21 +132,36 @@ void print_tally() {
   __builtin_trap();
 }
 
+const kerf::fuzz::ChildReports& reports() {
+  static const kerf::fuzz::ChildReports kReports;
+  return kReports;
+}
+
+// One reading of `input` in `reader`'s child; `report` is what a child that did not finish
+// left (empty when it did).
+kerf::formats::ChildResult read_once(kerf::fuzz::ReaderChild& reader, const std::string& input,
+                                     kerf::fuzz::ChildReport& report) {
+  static const bool kShared = (reports().share_symbolizer(), true);
+  (void)kShared;
+  kerf::formats::ChildResult r = reader.run(input);
+  if (r.status == ChildStatus::TimedOut) reports().restart_symbolizer();  // killed: ReaderChild::died
+  report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports().take();
+  return r;
+}
+
 // The parent's side of import_soup_isolated.
 void read_isolated(const std::string& input) {
-  static const kerf::fuzz::ChildReports reports;
-  static kerf::fuzz::ReaderChild child(read_in_child, [] { reports.prepare_child(); }, child_limits());
-  static kerf::fuzz::ReaderChild again(read_in_child, [] { reports.prepare_child(); }, child_limits(kRetryCpuSeconds));
+  static kerf::fuzz::ReaderChild child(read_in_child, [] { reports().prepare_child(); }, child_limits());
+  static kerf::fuzz::ReaderChild again(read_in_child, [] { reports().prepare_child(); },
+                                       child_limits(kRetryCpuSeconds));
   const auto [hint, bytes] = split(input);
   const std::string name = "<memory>." + hint;
   kerf::formats::check_mesh_bytes(name, bytes, hint);
-  kerf::formats::ChildResult r = child.run(input);
   kerf::fuzz::ChildReport report;
-  if (r.status != ChildStatus::Done) report = reports.take();
+  kerf::formats::ChildResult r = read_once(child, input, report);
   if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf) {
     ++tally.read_again;
-    r = again.run(input);
-    report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports.take();
+    r = read_once(again, input, report);
   }
   // A child stuck on the sanitizer runtime's own lock was not running kerf's code, whatever
   // the frames beneath: the input is read once more, in a child started afresh (the stuck one
@@ -155,8 +170,7 @@ void read_isolated(const std::string& input) {
   // in a replay of the whole corpus, it reads in 25 ms (docs/fuzzing.md, the last stop).
   if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf && report.in_runtime_lock) {
     ++tally.stuck_in_runtime;
-    r = again.run(input);
-    report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports.take();
+    r = read_once(again, input, report);
   }
   if (r.status == ChildStatus::Done) {
     mesh::decode(name, kerf::fuzz::take_counters(r.output));
