@@ -87,16 +87,18 @@ geometry::Point Curve::point_at(double s) const {
     const double turn = turn_at(j);
     return fillet_point(ring_[j], phi_[i], turn, spread_[j], 0.5 - 0.5 * to_end / spread_[j]);
   }
-  const double t = len_[i] > 0 ? from_start / len_[i] : 0.0;
+  return on_edge(i, s);
+}
+
+geometry::Point Curve::on_edge(size_t i, double s) const {
+  const size_t j = (i + 1) % ring_.size();
+  const double t = len_[i] > 0 ? (s - start_[i]) / len_[i] : 0.0;
   return ring_[i] + t * (ring_[j] - ring_[i]);
 }
 
 geometry::Point Curve::drawn_point_at(double s) const {
   s = wrap(s);
-  const size_t i = edge_at(s);
-  const size_t j = (i + 1) % ring_.size();
-  const double t = len_[i] > 0 ? (s - start_[i]) / len_[i] : 0.0;
-  return ring_[i] + t * (ring_[j] - ring_[i]);
+  return on_edge(edge_at(s), s);
 }
 
 std::vector<geometry::Point> Curve::drawn_points(double step, size_t count) const {
@@ -109,9 +111,7 @@ std::vector<geometry::Point> Curve::drawn_points(double step, size_t count) cons
     const double s = raw >= 0 && raw < length_ ? raw : wrap(raw);
     if (s < start_[i]) i = edge_at(s);
     while (i + 1 < start_.size() && start_[i + 1] <= s) ++i;  // edge_at's edge: the last starting at or before s
-    const size_t j = (i + 1) % ring_.size();
-    const double t = len_[i] > 0 ? (s - start_[i]) / len_[i] : 0.0;
-    out.push_back(ring_[i] + t * (ring_[j] - ring_[i]));
+    out.push_back(on_edge(i, s));
   }
   return out;
 }

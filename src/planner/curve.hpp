@@ -43,6 +43,7 @@ class Curve {
 
  private:
   size_t edge_at(double s) const;  // s in [0, length)
+  geometry::Point on_edge(size_t i, double s) const;  // the drawn edge i at s (start_[i] <= s)
   double turn_at(size_t vertex) const;  // turning angle at a vertex, + = left
   double theta_unwrapped(double s) const;  // s in [0, length)
 
