@@ -116,35 +116,73 @@ bool stopped_in_runtime_lock(const std::string& report) {
   return false;
 }
 
-// The process ids of this process's children that are llvm-symbolizer.
-std::vector<pid_t> symbolizers() {
-  std::vector<pid_t> found;
+struct Symbolizer {
+  pid_t pid;
+  bool running;  // false: ended, not yet reaped
+};
+
+// This process's children that are llvm-symbolizer.
+std::vector<Symbolizer> symbolizers() {
+  std::vector<Symbolizer> found;
   std::error_code ec;
   for (const auto& task : fs::directory_iterator("/proc/self/task", ec)) {
     std::ifstream children(task.path() / "children");
     for (pid_t pid = 0; children >> pid;) {
       std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
-      std::string name;
-      if (std::getline(comm, name) && name.rfind("llvm-symbolizer", 0) == 0) found.push_back(pid);
+      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+      std::string name, field, state;
+      stat >> field >> field >> state;  // pid, (comm), state
+      if (std::getline(comm, name) && name.rfind("llvm-symbolizer", 0) == 0)
+        found.push_back({pid, state != "Z"});
     }
   }
   return found;
 }
 
-}  // namespace
-
-void ChildReports::share_symbolizer() const {
-  char where[256];  // the answer is not needed: asking starts the symbolizer
-  __sanitizer_symbolize_pc(reinterpret_cast<void*>(&symbolizers), "%p %F %L", where, sizeof where);
+// The one running symbolizer, or -1.
+pid_t running_symbolizer() {
+  pid_t one = -1;
+  int running = 0;
+  for (const Symbolizer& s : symbolizers())
+    if (s.running) one = (++running == 1) ? s.pid : -1;
+  return one;
 }
 
-void ChildReports::restart_symbolizer() const {
-  for (const pid_t pid : symbolizers()) {
-    ::kill(pid, SIGKILL);
+// What the symbolizer says of symbolizers() ("in symbolizers() .../child_report.cpp:N").
+std::string where_symbolizers_is() {
+  char where[1024] = "";
+  // The sanitizer takes the pc for a return address and looks up the byte before it.
+  __sanitizer_symbolize_pc(reinterpret_cast<char*>(&symbolizers) + 1, "%F %L", where, sizeof where);
+  return where;
+}
+
+}  // namespace
+
+void ChildReports::share_symbolizer() {
+  (void)where_symbolizers_is();  // the first question starts it
+  symbolizer_ = running_symbolizer();
+  sharing_ = symbolizer_ > 0;  // else none started, or not one to tell: children start their own
+}
+
+void ChildReports::resync_symbolizer() {
+  if (!sharing_) return;
+  // Asked only while it runs: a question to a dead one starts another.
+  const bool answers = running_symbolizer() == symbolizer_ &&
+                       where_symbolizers_is().find("symbolizers") != std::string::npos;
+  if (answers && running_symbolizer() == symbolizer_) return;  // and the question started none
+  // Not restarted here: compiler-rt lets a process start its symbolizer five times in all
+  // (kMaxTimesRestarted, sanitizer_symbolizer_libcdep.cpp), then symbolizes nothing more,
+  // and a child inherits the parent's count. A planted test that killed the shared one six
+  // times, restarting it each time, used them up: the next child's abort in kerf's code
+  // left no stack and passed as assimp's. So the parent stops sharing; each child from here
+  // on starts its own, at the second or third start of its count.
+  const std::vector<Symbolizer> all = symbolizers();
+  for (const Symbolizer& s : all) ::kill(s.pid, SIGKILL);
+  for (const Symbolizer& s : all) {
     int status = 0;
-    ::waitpid(pid, &status, 0);
+    ::waitpid(s.pid, &status, 0);
   }
-  share_symbolizer();  // the sanitizer finds its symbolizer gone and starts another
+  sharing_ = false;
 }
 
 ChildReports::ChildReports() {

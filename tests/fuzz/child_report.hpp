@@ -6,10 +6,13 @@
 // this repository kerf's; the sanitizers', libFuzzer's, the C and C++ runtimes' and this
 // harness's own frames (tests/fuzz/) are passed over.
 //
-// Use: one ChildReports per process; prepare_child() first thing in the child; after the
-// child ended other than normally, take() in the parent.
+// Use: one ChildReports per process; share_symbolizer() before the first child;
+// prepare_child() first thing in the child; after the child ended other than normally,
+// resync_symbolizer(), then take(), in the parent.
 // It does NOT see a child killed by SIGKILL (the wall-clock limit): no stack, Owner::Unknown.
 #pragma once
+
+#include <sys/types.h>
 
 #include <string>
 
@@ -45,14 +48,20 @@ class ChildReports {
   // that every child forked later prints its stack through that one process instead of
   // starting its own (a fresh one per dying child took a third of fuzz_mesh's time). The
   // children use it one at a time, as the parent waits for each.
-  void share_symbolizer() const;
-  // In the parent, after it killed a child with SIGKILL: that child may have been halfway
-  // through a question to the shared symbolizer, whose rest of the answer the next child
-  // would read as its own; the symbolizer is ended and a fresh one started.
-  void restart_symbolizer() const;
+  void share_symbolizer();
+  // In the parent, after a child died: a child that died while it talked to the shared
+  // symbolizer (killed at the wall limit, or crashed inside its own stack printing) may have
+  // left half a question or answer there, and every later answer would belong to the
+  // question before it. The parent asks where one of its own functions is; when the answer
+  // does not name it, or the symbolizer is gone, it ends the symbolizer and stops sharing:
+  // each child from then on starts its own (slower, never wrong).
+  void resync_symbolizer();
+  bool sharing_symbolizer() const { return sharing_; }
 
  private:
   std::string dir_;
+  bool sharing_ = false;
+  pid_t symbolizer_ = -1;  // the shared one's process
 };
 
 }  // namespace kerf::fuzz

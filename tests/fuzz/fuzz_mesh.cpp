@@ -100,6 +100,7 @@ struct Tally {
   size_t inputs = 0, crashed = 0, aborted = 0, cpu = 0, memory = 0, wall = 0, report = 0, no_stack = 0;
   size_t read_again = 0;  // stopped at the CPU limit in kerf's code, read again (kRetryCpuSeconds)
   size_t stuck_in_runtime = 0;  // read again stuck on a sanitizer runtime lock, read a third time
+  size_t unshared_at = 0;       // the input after which the children stopped sharing a symbolizer
 
   void count(ChildStatus status, Owner owner) {
     if (owner == Owner::Unknown && status != ChildStatus::OutOfMemory) ++no_stack;
@@ -116,15 +117,21 @@ struct Tally {
 
 Tally tally;
 
+std::string sharing_line() {
+  if (tally.unshared_at == 0) return "one symbolizer shared by the children throughout";
+  return "each child started its own symbolizer after input " + std::to_string(tally.unshared_at) +
+         " (the shared one was gone or out of step)";
+}
+
 void print_tally() {
   std::fprintf(stderr,
                "fuzz_mesh: %zu inputs; the reading child died in assimp on %zu: %zu crashed, %zu aborted, "
                "%zu at the CPU limit, %zu at the memory limit, %zu at the wall limit, %zu by a sanitizer "
                "report (%zu of these left no stack); %zu read again after a stop at the CPU limit in kerf's code, "
-               "%zu of them a third time after being stuck on a sanitizer runtime lock\n",
+               "%zu of them a third time after being stuck on a sanitizer runtime lock; %s\n",
                tally.inputs, tally.crashed + tally.aborted + tally.cpu + tally.memory + tally.wall + tally.report,
                tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack,
-               tally.read_again, tally.stuck_in_runtime);
+               tally.read_again, tally.stuck_in_runtime, sharing_line().c_str());
 }
 
 [[noreturn]] void kerf_failed(const std::string& what, const std::string& report) {
@@ -132,8 +139,8 @@ void print_tally() {
   __builtin_trap();
 }
 
-const kerf::fuzz::ChildReports& reports() {
-  static const kerf::fuzz::ChildReports kReports;
+kerf::fuzz::ChildReports& reports() {
+  static kerf::fuzz::ChildReports kReports;
   return kReports;
 }
 
@@ -144,8 +151,13 @@ kerf::formats::ChildResult read_once(kerf::fuzz::ReaderChild& reader, const std:
   static const bool kShared = (reports().share_symbolizer(), true);
   (void)kShared;
   kerf::formats::ChildResult r = reader.run(input);
-  if (r.status == ChildStatus::TimedOut) reports().restart_symbolizer();  // killed: ReaderChild::died
-  report = r.status == ChildStatus::Done ? kerf::fuzz::ChildReport{} : reports().take();
+  if (r.status == ChildStatus::Done) {
+    report = {};
+    return r;
+  }
+  reports().resync_symbolizer();
+  if (tally.unshared_at == 0 && !reports().sharing_symbolizer()) tally.unshared_at = tally.inputs;
+  report = reports().take();
   return r;
 }
 
