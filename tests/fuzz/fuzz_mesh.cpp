@@ -70,7 +70,7 @@ std::pair<std::string, std::string> split(const std::string& input) {
 kerf::formats::ChildLimits child_limits(double cpu_seconds = 0.25) {
   kerf::formats::ChildLimits limits;
   limits.cpu_seconds = cpu_seconds;
-  limits.wall_seconds = 5;
+  limits.wall_seconds = std::max(5.0, 1.5 * cpu_seconds);
   return limits;
 }
 
@@ -81,6 +81,16 @@ kerf::formats::ChildLimits child_limits(double cpu_seconds = 0.25) {
 // refuse, stopped while kerf built the error message; alone it reads in 0.19 s. Within
 // libFuzzer's 10 s timeout with the first child's 0.25 s and the wall limit.
 constexpr double kRetryCpuSeconds = 2.0;
+
+// A stop in kerf's code at the retry's limit too is read a last time with this much CPU, in a
+// child of its own; only a third stop in kerf's code is kerf's. Set by crash-30e03831
+// (fuzz_mesh on 11e742f): a 212-byte NFF of 33 spheres, which assimp makes into some 10^5
+// triangles; kerf welds them in 0.09 s in Release but past 2 s in this sanitized build on the
+// loaded machine, and the campaign stopped on it. kerf's own reading is linear in the
+// triangles; assimp's spheres are what a small file can multiply. With the first two limits,
+// 8.25 s of CPU at most: under the 10 s that scripts/fuzz calls a hang. A child that stops
+// waiting on the sanitizer runtime's own lock (crash-2047fb1a, below) reaches it too.
+constexpr double kLastCpuSeconds = 6.0;
 
 // In the child: one input, its coverage first.
 std::string read_in_child(const std::string& input) {
@@ -99,7 +109,8 @@ std::string read_in_child(const std::string& input) {
 struct Tally {
   size_t inputs = 0, crashed = 0, aborted = 0, cpu = 0, memory = 0, wall = 0, report = 0, no_stack = 0;
   size_t read_again = 0;  // stopped at the CPU limit in kerf's code, read again (kRetryCpuSeconds)
-  size_t stuck_in_runtime = 0;  // read again stuck on a sanitizer runtime lock, read a third time
+  size_t read_last = 0;   // stopped there again, read a third time (kLastCpuSeconds)
+  size_t stuck_in_runtime = 0;  // of these, stuck on a sanitizer runtime lock the second time
   size_t unshared_at = 0;       // the input after which the children stopped sharing a symbolizer
 
   void count(ChildStatus status, Owner owner) {
@@ -128,10 +139,10 @@ void print_tally() {
                "fuzz_mesh: %zu inputs; the reading child died in assimp on %zu: %zu crashed, %zu aborted, "
                "%zu at the CPU limit, %zu at the memory limit, %zu at the wall limit, %zu by a sanitizer "
                "report (%zu of these left no stack); %zu read again after a stop at the CPU limit in kerf's code, "
-               "%zu of them a third time after being stuck on a sanitizer runtime lock; %s\n",
+               "%zu of them a third time (%zu stuck on a sanitizer runtime lock the second time); %s\n",
                tally.inputs, tally.crashed + tally.aborted + tally.cpu + tally.memory + tally.wall + tally.report,
                tally.crashed, tally.aborted, tally.cpu, tally.memory, tally.wall, tally.report, tally.no_stack,
-               tally.read_again, tally.stuck_in_runtime, sharing_line().c_str());
+               tally.read_again, tally.read_last, tally.stuck_in_runtime, sharing_line().c_str());
 }
 
 [[noreturn]] void kerf_failed(const std::string& what, const std::string& report) {
@@ -166,6 +177,8 @@ void read_isolated(const std::string& input) {
   static kerf::fuzz::ReaderChild child(read_in_child, [] { reports().prepare_child(); }, child_limits());
   static kerf::fuzz::ReaderChild again(read_in_child, [] { reports().prepare_child(); },
                                        child_limits(kRetryCpuSeconds));
+  static kerf::fuzz::ReaderChild last(read_in_child, [] { reports().prepare_child(); },
+                                      child_limits(kLastCpuSeconds));
   const auto [hint, bytes] = split(input);
   const std::string name = "<memory>." + hint;
   kerf::formats::check_mesh_bytes(name, bytes, hint);
@@ -176,13 +189,14 @@ void read_isolated(const std::string& input) {
     r = read_once(again, input, report);
   }
   // A child stuck on the sanitizer runtime's own lock was not running kerf's code, whatever
-  // the frames beneath: the input is read once more, in a child started afresh (the stuck one
-  // is gone). Set by crash-2047fb1a (fuzz_mesh on 97b20c1): the child reading it again spent
-  // its 2 s spinning in StackDepotBase::lock under an allocation of encode_error; alone, and
-  // in a replay of the whole corpus, it reads in 25 ms (docs/fuzzing.md, the last stop).
-  if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf && report.in_runtime_lock) {
-    ++tally.stuck_in_runtime;
-    r = read_once(again, input, report);
+  // the frames beneath: crash-2047fb1a (fuzz_mesh on 97b20c1), whose retry spent its 2 s
+  // spinning in StackDepotBase::lock under an allocation of encode_error; alone, and in a
+  // replay of the whole corpus, it reads in 25 ms (docs/fuzzing.md). It and any other second
+  // stop in kerf's code are read a last time (kLastCpuSeconds).
+  if (r.status == ChildStatus::CpuLimit && report.owner == Owner::Kerf) {
+    ++tally.read_last;
+    if (report.in_runtime_lock) ++tally.stuck_in_runtime;
+    r = read_once(last, input, report);
   }
   if (r.status == ChildStatus::Done) {
     mesh::decode(name, kerf::fuzz::take_counters(r.output));
