@@ -1,5 +1,6 @@
 // The heap a kerf command reads and plans in: glibc's malloc tuned for a few large vectors
-// written once, and a first stretch of heap asked for transparent huge pages. Call
+// written once, and a first stretch of heap (1 GiB, or a quarter of the address-space limit
+// when that is less) asked for transparent huge pages. Call
 // prepare_heap() once at the start of a command that reads a drawing (kerf plan, kerf info,
 // and the bench's in-process read, so that it times what those commands do).
 //
