@@ -4,9 +4,12 @@
 #include <dxflib/dl_dxf.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <future>
 #include <initializer_list>
 #include <istream>
 #include <locale>
+#include <optional>
 #include <sstream>
 #include <streambuf>
 #include <string_view>
@@ -17,12 +20,14 @@
 namespace kerf::formats::dxf {
 namespace {
 
+// Writes the data of records first_record, first_record + 1, ... into `data` (one slot per
+// record), as dxflib completes them; another Collector may fill the slots before first_record
+// at the same time (collect_entities).
 class Collector : public DL_CreationAdapter {
  public:
-  explicit Collector(const std::vector<Record>& records)
-      : records_(records), data_(records.size()) {}
+  Collector(const std::vector<Record>& records, std::vector<Data>& data, size_t first_record)
+      : records_(records), data_(data), started_(first_record) {}
 
-  std::vector<Data>& data() { return data_; }
   std::optional<int> insunits() const { return insunits_; }
   const std::optional<std::string>& mismatch() const { return mismatch_; }
   size_t groups0() const { return started_; }
@@ -110,8 +115,8 @@ class Collector : public DL_CreationAdapter {
   }
 
   const std::vector<Record>& records_;
-  std::vector<Data> data_;
-  size_t started_ = 0;
+  std::vector<Data>& data_;
+  size_t started_;  // group 0s handed to dxflib, counting from record 0
   std::optional<int> insunits_;
   std::optional<std::string> mismatch_;
 };
@@ -141,21 +146,33 @@ size_t line_end(const std::string& text, size_t from) {
   return e == std::string::npos ? text.size() : e;
 }
 
+// Where one dxflib pass starts and stops: at the file's first group, or at a group 0 (its code
+// line at byte `pos`, line `line`) inside `section`; it stops after the group 0 of record
+// `stop_record` (which completes the record before it), or at 0/EOF. The collector knows which
+// record the pass starts at.
+struct Range {
+  size_t pos = 0, line = 1;
+  Section section = Section::None;
+  size_t stop_record = SIZE_MAX;
+};
+
 // Hands dxflib the groups pass 1 checked, from the bytes in memory, one group per
 // readDxfGroups (which sets the group its handlers read): DL_Dxf::in(file) would read the file
 // again through fgets. A UTF-8 byte order mark before the first group is passed over, as
 // pass 1 does: dxflib's strtol reads "\xEF\xBB\xBF999" as group 0, so a file that opens with
 // a comment disagreed with the structure check. Stops after 0/EOF, as pass 1 does; what
 // follows is blank.
-void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collector& collector) {
+void feed(const std::string& file, const std::string& text, const Range& range, DL_Dxf& dxf,
+          Collector& collector) {
   // DL_Dxf::in sets the start state (firstCall, no current entity); an empty stream gives it no group.
   std::istringstream none;
   dxf.in(none, &collector);
   TextBuf buf(text);
   std::istream in(&buf);
-  Section section = Section::None;
+  Section section = range.section;
   bool name_next = false;
-  size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, line = 1;
+  size_t pos = range.pos, line = range.line;
+  if (pos == 0 && text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
   while (pos < text.size()) {
     const size_t code_end = line_end(text, pos);
     if (code_end == text.size()) break;
@@ -171,6 +188,7 @@ void feed(const std::string& file, const std::string& text, DL_Dxf& dxf, Collect
       dxf.readDxfGroups(in, &collector);
       if (buf.pos() != next)
         throw InputError(file, "line " + std::to_string(line), "dxflib read this group differently");
+      if (code == 0 && collector.groups0() > range.stop_record) break;
     }
     pos = next;
     line += 2;
@@ -202,19 +220,68 @@ class ClassicLocale {
   std::locale old_;
 };
 
+// Entities after which dxflib keeps nothing for the next record: it completes them at the next
+// group 0 and clears its values. Not a POLYLINE (its VERTEX and SEQEND records follow), a
+// SPLINE (dxflib reuses its arrays when the next one lacks a count group), a HATCH (its loops)
+// or a LEADER (its vertices); DL_Dxf has no other state that one entity leaves to the next
+// (its file version is not read from the file).
+bool self_contained(const std::string& type) {
+  for (const char* t : {"LINE", "ARC", "CIRCLE", "ELLIPSE", "LWPOLYLINE", "INSERT", "POINT", "TEXT"})
+    if (type == t) return true;
+  return false;
+}
+
+// The byte at which line `line` (from 1) of `text` starts.
+size_t offset_of_line(const std::string& text, size_t line) {
+  size_t pos = 0;
+  for (size_t l = 1; l < line; ++l) pos = text.find('\n', pos) + 1;
+  return pos;
+}
+
 }  // namespace
 
+std::optional<size_t> split_record(const Scan& scan) {
+  if (scan.records.size() < kMinRecordsToSplit || scan.model.empty()) return std::nullopt;
+  const auto& rs = scan.records;
+  for (size_t i = std::max<size_t>(scan.model[scan.model.size() / 2], 1);
+       i < rs.size() && rs[i].section == Section::Entities; ++i)
+    if (rs[i - 1].section == Section::Entities && self_contained(rs[i - 1].type) &&
+        self_contained(rs[i].type))
+      return i;
+  return std::nullopt;
+}
+
+// Two passes, when the drawing is split: the first, on this thread, reads up to the group 0 of
+// the cut record (which completes the record before it); the second, on another, from that
+// group 0 to the end, with its own DL_Dxf and Collector, into the same data (slots from the
+// cut on). Each entity sees the groups it would see in one pass. dxflib's readDxfGroups adds 2
+// to a function-static line count that nothing reads; the two passes race on that count only
+// (Debian's libdxflib 3.26.4: one `addl` to it, and no other static data written while reading).
 Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan) {
-  Collector collector(scan.records);
+  std::vector<Data> data(scan.records.size());
+  const std::optional<size_t> cut = split_record(scan);
+  Collector first(scan.records, data, 0), second(scan.records, data, cut.value_or(0));
   {
     const ClassicLocale classic;
+    std::future<void> rest;
+    if (cut)
+      rest = std::async(std::launch::async, [&] {
+        const size_t line = scan.records[*cut].line;
+        DL_Dxf dxf;
+        feed(file, text, Range{offset_of_line(text, line), line, Section::Entities}, dxf,
+             second);
+      });
     DL_Dxf dxf;
-    feed(file, text, dxf, collector);
+    // If this throws, rest's destructor waits for the second pass: the error is the first's.
+    feed(file, text, Range{0, 1, Section::None, cut.value_or(SIZE_MAX)}, dxf, first);
+    if (rest.valid()) rest.get();
   }
-  if (collector.mismatch()) throw InputError(file, "", *collector.mismatch());
-  if (collector.groups0() < scan.records.size())
-    throw InputError(file, "", "dxflib read fewer entities than the structure check found");
-  return {std::move(collector.data()), collector.insunits()};
+  for (const Collector* c : {&first, &second})
+    if (c->mismatch()) throw InputError(file, "", *c->mismatch());
+  const bool all_read = cut ? first.groups0() > *cut && second.groups0() >= scan.records.size()
+                            : first.groups0() >= scan.records.size();
+  if (!all_read) throw InputError(file, "", "dxflib read fewer entities than the structure check found");
+  return {std::move(data), first.insunits()};
 }
 
 }  // namespace kerf::formats::dxf

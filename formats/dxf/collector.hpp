@@ -5,6 +5,7 @@
 // nothing (builder.hpp). dxflib stays inside collector.cpp. Private to the DXF reader.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,16 @@ struct Entities {
   std::vector<Data> data;         // one per record; monostate where dxflib gave nothing
   std::optional<int> insunits;    // the header's $INSUNITS
 };
+
+// dxflib's pass is split in two, on two threads, from this many records: below it the thread
+// costs more than it saves (a 10^4-LINE sheet reads in about 30 ms).
+constexpr size_t kMinRecordsToSplit = 10'000;
+
+// The record at which collect_entities starts its second pass, on another thread: the first
+// from the middle of model space on that is, with the record before it, an entity of the
+// ENTITIES section after which dxflib keeps nothing (collector.cpp, self_contained). None for a
+// drawing of fewer than kMinRecordsToSplit records, or with no such pair.
+std::optional<size_t> split_record(const Scan& scan);
 
 // Runs dxflib over `text`, the bytes of `file` that `scan` was made of. Throws InputError when
 // its entities and `scan`'s records disagree.
