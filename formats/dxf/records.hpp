@@ -55,6 +55,7 @@ struct Scan {
   bool has_entities = false;
   std::set<std::string> layers;          // layers named by entities
   std::set<std::string> hidden_layers;   // upper-case names of frozen or off layers
+  int parts = 1;  // 2 when the scan ran in two parts on two threads (scanner.hpp)
 };
 
 }  // namespace kerf::formats::dxf

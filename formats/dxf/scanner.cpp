@@ -1,6 +1,10 @@
 #include "formats/dxf/scanner.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <future>
+#include <iterator>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -26,22 +30,97 @@ constexpr size_t kMaxRecords = 2'000'000;
 // vector grows (docs/performance.md, Reading). Files with shorter records grow it as before.
 constexpr size_t kLinesPerRecordGuess = 12;
 
+// Where a scan starts when it is not the file's start: a group 0 at byte `pos`, on line `line`,
+// in the ENTITIES section, with no record open (scan_groups, below).
+struct Start {
+  size_t pos = 0, line = 1;
+};
+
+// What the scan of the file's second part gives: its records and block entries, and the error
+// that stopped it, if one did.
+struct Part {
+  Scan scan;
+  std::vector<std::pair<size_t, size_t>> block_of;
+  std::exception_ptr error;
+  bool cancelled = false;
+};
+
 class Scanner {
  public:
   Scanner(const std::string& file, const std::string& text) : file_(file), text_(text) {}
 
+  // The whole file.
   Scan run() {
-    if (text_.rfind("AutoCAD Binary DXF", 0) == 0)
-      throw InputError(file_, "", "binary DXF is not supported: save the drawing as ASCII DXF");
-    if (text_.empty()) throw InputError(file_, "", "the file is empty");
-    // A UTF-8 byte order mark before the first group is passed over (pass 2 does too).
-    if (text_.rfind("\xEF\xBB\xBF", 0) == 0) pos_ = 3;
-    const auto lines = static_cast<size_t>(std::count(text_.begin(), text_.end(), '\n'));
-    scan_.records.reserve(std::min(lines / kLinesPerRecordGuess + 1, kMaxRecords));
+    start(0);
+    groups_until(text_.size());
+    finish_file();
+    build_containers();
+    return std::move(scan_);
+  }
 
+  // The first part of a split scan: the file's start up to byte `stop`. True when the scan
+  // ended exactly there, between groups, in the state the second part assumed (ENTITIES, no
+  // block, no section name due).
+  bool run_to(size_t stop) {
+    start(0);  // the second part's records are appended: room for all
+    groups_until(stop);
+    return pos_ == stop && !eof_ && !expect_section_name_ && !block_ &&
+           section_ == Section::Entities;
+  }
+
+  // After run_to: the records of the second part follow, or (when the second part's guess
+  // was wrong) this scan goes on from where it stopped to the end of the file.
+  Scan finish(Part part) {
+    if (!part.cancelled) return join(std::move(part));
+    groups_until(text_.size());
+    finish_file();
+    build_containers();
+    return std::move(scan_);
+  }
+
+  // The second part, from `at` to the end, on its own thread; stops early when `cancel` is set.
+  Part run_from(Start at, const std::atomic<bool>& cancel) {
+    Part part;
+    pos_ = at.pos;
+    line_ = at.line - 1;
+    section_ = Section::Entities;
+    first_ = false;
+    cancel_ = &cancel;
+    try {
+      start(at.pos);
+      groups_until(text_.size());
+      if (!cancel.load(std::memory_order_relaxed)) finish_file();
+    } catch (const InputError&) {
+      part.error = std::current_exception();
+    }
+    // A wrong guess: not at a group 0 (the first group was refused before any record).
+    part.cancelled = cancel.load(std::memory_order_relaxed) || (part.error && scan_.records.empty());
+    part.scan = std::move(scan_);
+    part.block_of = std::move(block_of_);
+    return part;
+  }
+
+  // The file's own checks when the scan is at its start; reserves the records for the lines
+  // from byte `count_from` on.
+  void start(size_t count_from) {
+    if (pos_ == 0) {
+      if (text_.rfind("AutoCAD Binary DXF", 0) == 0)
+        throw InputError(file_, "", "binary DXF is not supported: save the drawing as ASCII DXF");
+      if (text_.empty()) throw InputError(file_, "", "the file is empty");
+      // A UTF-8 byte order mark before the first group is passed over (pass 2 does too).
+      if (text_.rfind("\xEF\xBB\xBF", 0) == 0) pos_ = 3;
+    }
+    const auto lines = static_cast<size_t>(
+        std::count(text_.begin() + static_cast<std::ptrdiff_t>(count_from), text_.end(), '\n'));
+    scan_.records.reserve(std::min(lines / kLinesPerRecordGuess + 1, kMaxRecords));
+  }
+
+  // Reads groups until byte `stop` (a group boundary) or 0/EOF.
+  void groups_until(size_t stop) {
+    if (eof_) return;
     std::string_view code_line, value_line;
-    bool first = true;
-    while (next_line(code_line)) {
+    size_t groups = 0;
+    while (pos_ < stop && next_line(code_line)) {
       const size_t line = line_;
       if (!next_line(value_line)) {
         if (trim(code_line).empty()) break;  // a blank last line
@@ -51,15 +130,21 @@ class Scanner {
       const int code = group_code(code_line, line);
       std::string_view value = value_line;
       while (!value.empty() && value.back() == '\r') value.remove_suffix(1);
-      if (first && code != 999) {
+      if (first_ && code != 999) {
         if (code != 0 || value != "SECTION")
           fail_line(line, "not a DXF file: it must start with group code 0 and SECTION, found " +
                               quote(trim(code_line)) + " and " + quote(value));
-        first = false;
+        first_ = false;
       }
       pair(code, value, line);
       if (eof_) break;
+      if (cancel_ && ++groups % kGroupsPerCancelCheck == 0 && cancel_->load(std::memory_order_relaxed))
+        return;
     }
+  }
+
+  // The end of the file: 0/EOF came, and nothing but blank lines after it.
+  void finish_file() {
     if (!eof_) {
       std::string where = "the file ends at line " + std::to_string(line_) + " without 0/EOF";
       if (section_ != Section::None) where += std::string(" inside section ") + section_name(section_);
@@ -70,6 +155,22 @@ class Scanner {
     std::string_view rest;
     while (next_line(rest))
       if (!trim(rest).empty()) fail_line(line_, "data after 0/EOF: " + quote(rest));
+  }
+
+  // The second part's records after this part's. Its error, if any, is the file's first unless
+  // the records together pass kMaxRecords before it, as one scan would have found.
+  Scan join(Part part) {
+    finish_record();  // the record open at the cut ends at the second part's first group 0
+    const size_t offset = scan_.records.size();
+    auto& more = part.scan.records;
+    if (offset + more.size() > kMaxRecords)
+      fail_line(more[kMaxRecords - offset].line,
+                "more than " + std::to_string(kMaxRecords) + " entities and table records (kerf's limit)");
+    if (part.error) std::rethrow_exception(part.error);
+    std::move(more.begin(), more.end(), std::back_inserter(scan_.records));
+    for (const auto& [rec, blk] : part.block_of) block_of_.emplace_back(rec + offset, blk + offset);
+    scan_.has_entities = scan_.has_entities || part.scan.has_entities;
+    scan_.parts = 2;
     build_containers();
     return std::move(scan_);
   }
@@ -319,10 +420,15 @@ class Scanner {
     }
   }
 
+  // How often the second part looks whether it is still wanted.
+  static constexpr size_t kGroupsPerCancelCheck = 4096;
+
   const std::string& file_;
   const std::string& text_;
   size_t pos_ = 0;
   size_t line_ = 0;
+  bool first_ = true;  // no group but comments read yet: the next must be 0/SECTION
+  const std::atomic<bool>* cancel_ = nullptr;
   Scan scan_;
   Section section_ = Section::None;
   bool expect_section_name_ = false;
@@ -335,10 +441,72 @@ class Scanner {
   std::vector<std::pair<size_t, size_t>> block_of_;  // (entity record, BLOCK record)
 };
 
+
+// Files from this size are scanned in two parts, on two threads: below it the thread costs more
+// than it saves (a 2 MiB sheet scans in about 10 ms).
+constexpr size_t kMinBytesToSplit = size_t{2} << 20;
+// How far past the middle a group 0 is looked for.
+constexpr size_t kMaxLinesToCut = 1000;
+
+// An entity's name: capitals, digits and underscores (3DFACE), at least one capital (a group
+// code after a value "0" is digits only).
+bool is_entity_name(std::string_view s) {
+  while (!s.empty() && s.back() == '\r') s.remove_suffix(1);
+  auto capital = [](char c) { return c >= 'A' && c <= 'Z'; };
+  return std::any_of(s.begin(), s.end(), capital) && std::all_of(s.begin(), s.end(), [&](char c) {
+           return capital(c) || (c >= '0' && c <= '9') || c == '_';
+         });
+}
+
+// A guess at a group 0 near the middle of `text`: the first line from there that reads "0"
+// (blanks aside) with an entity's name on the next. Only a guess: the line may be a value, or
+// outside ENTITIES; the first part's scan finds out.
+std::optional<size_t> guess_cut(const std::string& text) {
+  const std::string_view t(text);
+  size_t pos = t.find('\n', t.size() / 2);
+  for (size_t n = 0; pos != std::string_view::npos && n < kMaxLinesToCut; ++n) {
+    const size_t line = pos + 1, end = t.find('\n', line);
+    if (end == std::string_view::npos) return std::nullopt;
+    const size_t next_end = t.find('\n', end + 1);
+    if (trim(t.substr(line, end - line)) == "0" && next_end != std::string_view::npos &&
+        is_entity_name(t.substr(end + 1, next_end - end - 1)))
+      return line;
+    pos = end;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-Scan scan_groups(const std::string& file, const std::string& text) {
-  return Scanner(file, text).run();
+// A large file is scanned in two parts at once. The second starts at a guessed group 0 of the
+// ENTITIES section (guess_cut) as if nothing were open there; the first scans up to it and says
+// whether that held (Scanner::run_to). If it did, the second part's records follow the first's,
+// and its error, if any, is the file's first; if not, the first part scans on alone. Either way
+// the records, warnings and errors are those of one scan (DxfSplit tests).
+Scan scan_groups(const std::string& file, const std::string& text, Split split) {
+  const std::optional<size_t> cut =
+      split == Split::Allowed && text.size() >= kMinBytesToSplit ? guess_cut(text) : std::nullopt;
+  if (!cut) return Scanner(file, text).run();
+  std::atomic<bool> cancel{false};
+  std::future<Part> rest = std::async(std::launch::async, [&] {
+    const auto line = 1 + static_cast<size_t>(std::count(
+                              text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*cut), '\n'));
+    return Scanner(file, text).run_from(Start{*cut, line}, cancel);
+  });
+  // Destroyed first: when the first part throws, the second stops before rest waits for it.
+  struct StopRest {
+    std::atomic<bool>& flag;
+    ~StopRest() { flag.store(true, std::memory_order_relaxed); }
+  } stop_rest{cancel};
+  Scanner first(file, text);
+  if (!first.run_to(*cut)) {
+    cancel.store(true, std::memory_order_relaxed);
+    rest.wait();
+    Part wrong;
+    wrong.cancelled = true;
+    return first.finish(std::move(wrong));
+  }
+  return first.finish(rest.get());
 }
 
 }  // namespace kerf::formats::dxf

@@ -1,12 +1,16 @@
-// The DXF reader's dxflib pass on two threads (formats/dxf/collector.hpp): a drawing large
+// The DXF reader's passes on two threads. dxflib's (formats/dxf/collector.hpp): a drawing large
 // enough to be split reads exactly as its two halves read one at a time, each too small to be
-// split, and the cut passes over the entities that dxflib reads across records.
+// split, and the cut passes over the entities that dxflib reads across records. The structure
+// scan's (formats/dxf/scanner.hpp): a file scanned in two parts gives the records and the
+// error of one scan, and a guess that does not hold falls back to one scan.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "formats/dxf/collector.hpp"
@@ -109,6 +113,140 @@ TEST(DxfSplit, ADrawingReadOnTwoThreadsIsItsHalvesReadAlone) {
   ASSERT_EQ(halves.size(), split.size());
   for (size_t i = 0; i < split.size(); ++i)
     ASSERT_TRUE(same_points(split[i], halves[i])) << "loop " << i << ": " << split[i].origin;
+}
+
+// --- the structure scan in two parts --------------------------------------------------------
+
+void expect_same_scan(const fd::Scan& a, const fd::Scan& b) {
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (size_t i = 0; i < a.records.size(); ++i) {
+    const fd::Record &x = a.records[i], &y = b.records[i];
+    ASSERT_TRUE(x.type == y.type && x.line == y.line && x.section == y.section &&
+                x.handle == y.handle && x.layer == y.layer && x.name == y.name &&
+                x.flags == y.flags && x.colour == y.colour && x.paper_space == y.paper_space &&
+                x.declared == y.declared && x.n10 == y.n10 && x.n11 == y.n11 && x.n40 == y.n40 &&
+                x.n41 == y.n41)
+        << "record " << i << ": " << fd::describe(x) << " / " << fd::describe(y);
+  }
+  EXPECT_EQ(a.model, b.model);
+  ASSERT_EQ(a.blocks.size(), b.blocks.size());
+  for (const auto& [name, block] : a.blocks) {
+    ASSERT_TRUE(b.blocks.count(name)) << name;
+    EXPECT_EQ(block.record, b.blocks.at(name).record);
+    EXPECT_EQ(block.entities, b.blocks.at(name).entities);
+  }
+  EXPECT_EQ(a.has_entities, b.has_entities);
+  EXPECT_EQ(a.layers, b.layers);
+  EXPECT_EQ(a.hidden_layers, b.hidden_layers);
+}
+
+// The message of the InputError that scanning `text` throws, or "" when it throws none.
+std::string scan_error(const std::string& text, fd::Split split) {
+  try {
+    fd::scan_groups("big.dxf", text, split);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// A drawing of some 3 MB (past the 2 MiB from which the scan is split), with a header, hidden
+// layers and a block.
+std::string big_drawing() {
+  Dxf dxf;
+  dxf.layer("HIDDEN", 1, 7).layer("OFF", 0, -3);
+  dxf.begin_block("SQ").square(0, 0, 16).end_block();
+  for (int i = 0; i < 36000; ++i) {
+    if (i % 97 == 0) dxf.circle({i * 1.0, 0}, 3, i % 2 ? "HIDDEN" : "OFF");
+    if (i % 50 == 25) carried_shape(dxf, i);
+    else self_contained_shape(dxf, i);
+  }
+  return dxf.text();
+}
+
+TEST(DxfSplitScan, ALargeFileScannedInTwoPartsIsOneScan) {
+  const std::string text = big_drawing();
+  ASSERT_GE(text.size(), size_t{3} << 20);
+  const fd::Scan split = fd::scan_groups("big.dxf", text, fd::Split::Allowed);
+  EXPECT_EQ(split.parts, 2);
+  const fd::Scan one = fd::scan_groups("big.dxf", text, fd::Split::Never);
+  EXPECT_EQ(one.parts, 1);
+  expect_same_scan(split, one);
+}
+
+// Replaces the `nth` "\n10\n" group's value after byte `from` with `value`.
+std::string with_value(std::string text, size_t from, const std::string& value) {
+  const size_t code = text.find("\n10\n", from);
+  const size_t begin = code + 4, end = text.find('\n', begin);
+  return text.replace(begin, end - begin, value);
+}
+
+TEST(DxfSplitScan, ErrorsAreThoseOfOneScan) {
+  const std::string text = big_drawing();
+  const size_t n = text.size();
+  std::vector<std::pair<std::string, std::string>> cases = {
+      {"a bad number in the second part", with_value(text, n * 3 / 4, "1.5e")},
+      {"bad numbers in both parts", with_value(with_value(text, n * 3 / 4, "x"), n / 4, "nan")},
+      {"a bad number just after the middle", with_value(text, n / 2, "--1")},
+      {"no 0/EOF", text.substr(0, n - 4)},
+      {"data after 0/EOF", text + "0\nLINE\n"},
+      {"a group code that is not one, in the second part", text.substr(0, n * 2 / 3) + "\nX" + text.substr(n * 2 / 3)},
+  };
+  for (const auto& [what, bad] : cases) {
+    SCOPED_TRACE(what);
+    const std::string one = scan_error(bad, fd::Split::Never);
+    EXPECT_FALSE(one.empty());
+    EXPECT_EQ(scan_error(bad, fd::Split::Allowed), one);
+  }
+}
+
+TEST(DxfSplitScan, ARecordOpenAtTheCutIsCheckedAsInOneScan) {
+  // An LWPOLYLINE of 200 vertices that declares 201, with the file's middle inside it: the
+  // cut is the group 0 after it (within the lines guess_cut looks at), and its count is checked
+  // when the parts are joined.
+  Dxf half;
+  for (int i = 0; i < 12000; ++i) self_contained_shape(half, i);
+  std::vector<std::tuple<double, double, double>> v;
+  for (int i = 0; i < 200; ++i) v.emplace_back(i, (i % 2) * 5.0, 0);
+  Dxf bad;
+  bad.lwpolyline(v, true);
+  std::string poly = bad.text();
+  poly = poly.substr(poly.find("0\nLWPOLYLINE"));
+  poly = poly.substr(0, poly.find("0\nENDSEC"));
+  const std::string count = "\n90\n200\n";
+  poly.replace(poly.find(count), count.size(), "\n90\n201\n");
+  std::string entities = half.text();
+  const std::string open = "0\nSECTION\n2\nENTITIES\n";
+  const size_t body = entities.find(open) + open.size();
+  const std::string shapes = entities.substr(body, entities.find("0\nENDSEC\n0\nEOF") - body);
+  const std::string text = entities.substr(0, body) + shapes + poly + shapes + "0\nENDSEC\n0\nEOF\n";
+  const std::string one = scan_error(text, fd::Split::Never);
+  EXPECT_NE(one.find("declares 201 vertices (group 90) but has 200"), std::string::npos)
+      << one << " / " << text.size();
+  EXPECT_EQ(scan_error(text, fd::Split::Allowed), one);
+}
+
+TEST(DxfSplitScan, PastTwoMillionRecordsTheLimitNamesTheSameLine) {
+  std::string text = "  0\nSECTION\n  2\nENTITIES\n";
+  for (int i = 0; i < 2'000'001; ++i) text += "  0\nPOINT\n";
+  text += "  0\nENDSEC\n  0\nEOF\n";
+  const std::string one = scan_error(text, fd::Split::Never);
+  EXPECT_NE(one.find("more than 2000000 entities and table records"), std::string::npos) << one;
+  EXPECT_EQ(scan_error(text, fd::Split::Allowed), one);
+}
+
+TEST(DxfSplitScan, AGuessOutsideTheEntitiesSectionFallsBackToOneScan) {
+  // The middle of the file is in the BLOCKS section: a block of 20 000 entities, inserted once.
+  Dxf dxf;
+  dxf.begin_block("BIG");
+  for (int i = 0; i < 26000; ++i) self_contained_shape(dxf, i % 6 == 5 ? i + 1 : i);
+  dxf.end_block();
+  dxf.insert("BIG", {0, 0});
+  const std::string text = dxf.text();
+  ASSERT_GE(text.size(), size_t{2} << 20);
+  const fd::Scan split = fd::scan_groups("big.dxf", text, fd::Split::Allowed);
+  EXPECT_EQ(split.parts, 1);
+  expect_same_scan(split, fd::scan_groups("big.dxf", text, fd::Split::Never));
 }
 
 }  // namespace
