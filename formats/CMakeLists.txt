@@ -11,7 +11,7 @@ kerf_library(kerf_format_common
 
 # The DXF reader: the entry (dxf_reader.cpp) and its parts under dxf/, one job a file.
 kerf_library(kerf_format_dxf
-  SOURCES dxf_reader.cpp dxf/values.cpp dxf/records.cpp dxf/scanner.cpp dxf/collector.cpp
+  SOURCES dxf_reader.cpp dxf/values.cpp dxf/records.cpp dxf/scanner.cpp dxf/collector.cpp dxf/handed.cpp
           dxf/units.cpp dxf/builder.cpp dxf/curves.cpp dxf/polylines.cpp dxf/splines.cpp
           dxf/blocks.cpp dxf/warnings.cpp
   PUBLIC_DEPS kerf_format_common

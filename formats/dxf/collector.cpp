@@ -14,6 +14,7 @@
 #include <streambuf>
 #include <string_view>
 
+#include "formats/dxf/handed.hpp"
 #include "formats/dxf/values.hpp"
 #include "formats/input_error.hpp"
 
@@ -133,13 +134,7 @@ class TextBuf : public std::streambuf {
   size_t pos() const { return static_cast<size_t>(gptr() - eback()); }
 };
 
-// dxflib parses every number it stores through an istringstream, the largest part of its
-// time; the z coordinates of points 10-17 (groups 30-37) are read by nothing in kerf
-// (entities.hpp is plane geometry), so in entity sections they are not handed over. They
-// move no index of dxflib's (its vertex and control point arrays advance on group 10).
-bool unused_z(int code, Section s) {
-  return code >= 30 && code <= 37 && (s == Section::Entities || s == Section::Blocks);
-}
+bool is_entity_section(Section s) { return s == Section::Entities || s == Section::Blocks; }
 
 size_t line_end(const std::string& text, size_t from) {
   const size_t e = text.find('\n', from);
@@ -170,6 +165,7 @@ void feed(const std::string& file, const std::string& text, const Range& range, 
   TextBuf buf(text);
   std::istream in(&buf);
   Section section = range.section;
+  Handed kind = Handed::None;  // of the current record, in an entity section (handed.hpp)
   bool name_next = false;
   size_t pos = range.pos, line = range.line;
   if (pos == 0 && text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
@@ -182,7 +178,8 @@ void feed(const std::string& file, const std::string& text, const Range& range, 
         parse_int(trim(std::string_view(text).substr(pos, code_end - pos))).value_or(0));
     std::string_view value = std::string_view(text).substr(code_end + 1, value_end - code_end - 1);
     while (!value.empty() && value.back() == '\r') value.remove_suffix(1);
-    if (!unused_z(code, section)) {
+    if (code == 0 && is_entity_section(section)) kind = handed_kind(value);
+    if (!is_entity_section(section) || is_handed(kind, code)) {
       if (code == 0) collector.group0();
       buf.seek(pos);
       dxf.readDxfGroups(in, &collector);

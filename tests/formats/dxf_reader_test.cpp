@@ -405,8 +405,15 @@ TEST(DxfEntities, PartialEllipseAndNegativeExtrusion) {
   // Half disc at x in [500, 700], y >= 0 in world: OCS arc from 0 to 180 about (-600, 0).
   dxf.arc({-600, 0}, 100, 0, 180).g(210, 0.0).g(220, 0.0).g(230, -1.0);
   dxf.line({500, 0}, {700, 0});
+  // The upper half of an ellipse (a = 40, b = 20) about (-2000, 0), in world coordinates as
+  // ELLIPSE is: the -Z extrusion turns its parameter, so it is drawn below its major axis.
+  dxf.entity("ELLIPSE").xy(10, {-2000, 0}).xy(11, {40, 0}).g(40, 0.5).g(41, 0.0).g(42, kPi);
+  dxf.g(210, 0.0).g(220, 0.0).g(230, -1.0);
+  dxf.line({-2040, 0}, {-1960, 0});
   const Drawing d = read_dxf(dir.write("e.dxf", dxf.text()), {});
-  ASSERT_EQ(d.outline.loops.size(), 3u);
+  ASSERT_EQ(d.outline.loops.size(), 4u);
+  expect_loop(loop_near(d, -2000, -10), kPi * 40 * 20 / 2,
+              2 * 40 * std::comp_ellint_2(std::sqrt(1 - 0.25)) + 80, -2040, -20, -1960, 0);
   expect_loop(loop_near(d, 0, 37), kPi * 150 * 75 / 2,
               2 * 150 * std::comp_ellint_2(std::sqrt(1 - 0.25)) + 300, -150, 0, 150, 75);
   expect_loop(loop_near(d, -1000, 0), kPi * 2500, 100 * kPi, -1050, -50, -950, 50);
