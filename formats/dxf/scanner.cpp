@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <future>
 #include <iterator>
-#include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -100,6 +100,7 @@ class Scanner {
     return part;
   }
 
+ private:
   // The file's own checks when the scan is at its start; reserves the records for the lines
   // from byte `count_from` on.
   void start(size_t count_from) {
@@ -175,7 +176,6 @@ class Scanner {
     return std::move(scan_);
   }
 
- private:
   [[noreturn]] void fail_line(size_t line, const std::string& reason) {
     throw InputError(file_, "line " + std::to_string(line), reason);
   }
@@ -440,7 +440,6 @@ class Scanner {
   std::optional<size_t> block_;
   std::vector<std::pair<size_t, size_t>> block_of_;  // (entity record, BLOCK record)
 };
-
 
 // Files from this size are scanned in two parts, on two threads: below it the thread costs more
 // than it saves (a 2 MiB sheet scans in about 10 ms).
