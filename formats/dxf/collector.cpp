@@ -12,6 +12,7 @@
 #include <optional>
 #include <sstream>
 #include <streambuf>
+#include <system_error>
 #include <string_view>
 
 #include "formats/dxf/handed.hpp"
@@ -256,27 +257,34 @@ std::optional<size_t> split_record(const Scan& scan) {
 // (Debian's libdxflib 3.26.4: one `addl` to it, and no other static data written while reading).
 Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan) {
   std::vector<Data> data(scan.records.size());
-  const std::optional<size_t> cut = split_record(scan);
-  Collector first(scan.records, data, 0), second(scan.records, data, cut.value_or(0));
+  const std::optional<size_t> planned = split_record(scan);
+  bool split = planned.has_value();
+  const size_t cut = planned.value_or(0);
+  Collector first(scan.records, data, 0), second(scan.records, data, cut);
   {
     const ClassicLocale classic;
     std::future<void> rest;
-    if (cut)
-      rest = std::async(std::launch::async, [&] {
-        const size_t line = scan.records[*cut].line;
-        DL_Dxf dxf;
-        feed(file, text, Range{offset_of_line(text, line), line, Section::Entities}, dxf,
-             second);
-      });
+    if (split) {
+      try {
+        rest = std::async(std::launch::async, [&] {
+          const size_t line = scan.records[cut].line;
+          DL_Dxf dxf;
+          feed(file, text, Range{offset_of_line(text, line), line, Section::Entities}, dxf,
+               second);
+        });
+      } catch (const std::system_error&) {
+        split = false;  // no thread to be had (--max-memory leaves no room for its stack): one pass
+      }
+    }
     DL_Dxf dxf;
     // If this throws, rest's destructor waits for the second pass: the error is the first's.
-    feed(file, text, Range{0, 1, Section::None, cut.value_or(SIZE_MAX)}, dxf, first);
+    feed(file, text, Range{0, 1, Section::None, split ? cut : SIZE_MAX}, dxf, first);
     if (rest.valid()) rest.get();
   }
   for (const Collector* c : {&first, &second})
     if (c->mismatch()) throw InputError(file, "", *c->mismatch());
-  const bool all_read = cut ? first.groups0() > *cut && second.groups0() >= scan.records.size()
-                            : first.groups0() >= scan.records.size();
+  const bool all_read = split ? first.groups0() > cut && second.groups0() >= scan.records.size()
+                              : first.groups0() >= scan.records.size();
   if (!all_read) throw InputError(file, "", "dxflib read fewer entities than the structure check found");
   return {std::move(data), first.insunits()};
 }

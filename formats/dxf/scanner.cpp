@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <system_error>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -487,11 +488,17 @@ Scan scan_groups(const std::string& file, const std::string& text, Split split) 
       split == Split::Allowed && text.size() >= kMinBytesToSplit ? guess_cut(text) : std::nullopt;
   if (!cut) return Scanner(file, text).run();
   std::atomic<bool> cancel{false};
-  std::future<Part> rest = std::async(std::launch::async, [&] {
-    const auto line = 1 + static_cast<size_t>(std::count(
-                              text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*cut), '\n'));
-    return Scanner(file, text).run_from(Start{*cut, line}, cancel);
-  });
+  std::future<Part> rest;
+  try {
+    rest = std::async(std::launch::async, [&] {
+      const auto line = 1 + static_cast<size_t>(std::count(
+                                text.begin(), text.begin() + static_cast<std::ptrdiff_t>(*cut), '\n'));
+      return Scanner(file, text).run_from(Start{*cut, line}, cancel);
+    });
+  } catch (const std::system_error&) {
+    // No thread to be had (--max-memory leaves no room for its stack): one scan.
+    return Scanner(file, text).run();
+  }
   // Destroyed first: when the first part throws, the second stops before rest waits for it.
   struct StopRest {
     std::atomic<bool>& flag;

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "cli/command.hpp"
@@ -151,7 +152,13 @@ std::vector<Outcome> plan_all(const PlanArgs& args, const pipeline::Settings& se
   };
   const size_t threads = std::min<size_t>(static_cast<size_t>(args.jobs), n);
   std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  for (size_t t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // no thread to be had (a process or address-space limit): fewer plan the files
+    }
+  }
   worker();
   for (auto& t : pool) t.join();
   if (tty) std::fprintf(stderr, "\r\033[K");

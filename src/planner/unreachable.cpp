@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "planner/coverage.hpp"
@@ -235,7 +236,8 @@ Unreachable stretch_of(int loop, const Curve& c, const CoverageMask& mask, const
 }
 
 // Runs work(t) for t = 0 .. threads - 1, t = 0 on the caller's thread and each other on its
-// own; rethrows the first thread's exception, in t's order, once all have ended.
+// own; rethrows the first thread's exception, in t's order, once all have ended. A share whose
+// thread cannot be had (a process or address-space limit: --max-memory) runs on the caller's.
 template <class Work>
 void side_by_side(size_t threads, Work&& work) {
   std::vector<std::exception_ptr> errors(threads);
@@ -247,8 +249,16 @@ void side_by_side(size_t threads, Work&& work) {
     }
   };
   std::vector<std::thread> workers;
-  for (size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
+  size_t started = 1;
+  for (; started < threads; ++started) {
+    try {
+      workers.emplace_back(run, started);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
   run(0);
+  for (size_t t = started; t < threads; ++t) run(t);
   for (std::thread& w : workers) w.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "tests/support/process.hpp"
 
@@ -92,6 +95,64 @@ TEST_F(MaxMemory, TheSameOptionEverywhere) {
   // A generous limit changes nothing.
   const auto ok = kerf("info samples/square.svg --max-memory 8G");
   EXPECT_EQ(ok.status, 0) << ok.out;
+}
+
+// The DXF reader runs a second thread on a large drawing; under a limit that leaves no room for
+// the thread's stack it reads on one (a limit of 136 to 144 MiB once ended `kerf info` in
+// std::terminate). Every limit from too little to enough: the drawing is read (planned), or
+// refused in the one message.
+TEST_F(MaxMemory, ALargeDxfUnderEveryLimitIsReadOrRefused) {
+  const std::string path = (out_ / "squares.dxf").string();
+  {
+    std::ofstream f(path);
+    f << "0\nSECTION\n2\nENTITIES\n";
+    for (int i = 0; i < 10000; ++i) {  // 40 000 LINEs, 3.2 MB: past both thresholds of the split
+      const double x = (i % 100) * 30.0, y = (i / 100) * 30.0;
+      const double c[5][2] = {{x, y}, {x + 20, y}, {x + 20, y + 20}, {x, y + 20}, {x, y}};
+      for (int k = 0; k < 4; ++k)
+        f << "0\nLINE\n8\n0\n10\n" << c[k][0] << "\n20\n" << c[k][1] << "\n11\n" << c[k + 1][0]
+          << "\n21\n" << c[k + 1][1] << "\n";
+    }
+    f << "0\nENDSEC\n0\nEOF\n";
+  }
+  int read = 0, refused = 0;
+  for (int mib = 100; mib <= 220; mib += 4) {
+    const auto r = kerf("info " + path + " --max-memory " + std::to_string(mib) + "M");
+    if (r.status == 0) {
+      ++read;
+      EXPECT_NE(r.out.find("10000 loops"), std::string::npos) << mib << " MiB: " << r.out;
+    } else {
+      ++refused;
+      EXPECT_EQ(r.status, 1) << mib << " MiB: " << r.out;
+      EXPECT_EQ(r.out, "kerf info: " + path + ": out of memory: it needs more than --max-memory allows\n")
+          << mib << " MiB";
+    }
+  }
+  EXPECT_GT(read, 0);
+  EXPECT_GT(refused, 0);
+
+  // kerf plan's own threads too (the planner's coverage report, the outputs, -j 2): with the
+  // 3 MB drawing, a limit from 136 to 144 MiB once ended it in "Resource temporarily
+  // unavailable". Two samples side by side, around where they begin to fit: each file is
+  // planned or refused in the one message.
+  int planned = 0;
+  for (int mib = 86; mib <= 116; mib += 2) {
+    fs::remove_all(out_ / "plans");
+    const auto r = kerf("plan -q -j 2 --formats traj,json,svg samples/plate_holes.dxf samples/keyhole.svg -o " +
+                        (out_ / "plans").string() + " --max-memory " + std::to_string(mib) + "M");
+    if (r.status == 0 || r.status == 3) {
+      ++planned;
+      continue;
+    }
+    EXPECT_EQ(r.status, 1) << mib << " MiB: " << r.out;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("kerf plan: error: ", 0) != 0) continue;
+      EXPECT_NE(line.find(": out of memory: it needs more than --max-memory allows"), std::string::npos)
+          << mib << " MiB: " << line;
+    }
+  }
+  EXPECT_GT(planned, 0);
 }
 
 TEST(PointsLimit, InfoRefusesWhatPlanRefuses) {
