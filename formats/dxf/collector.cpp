@@ -58,12 +58,18 @@ class Collector : public DL_CreationAdapter {
   void addPolyline(const DL_PolylineData& d) override {
     if (Data* s = slot({"LWPOLYLINE", "POLYLINE"})) *s = PolyE{d.flags, ext(), {}};
   }
+  // dxflib replays the vertices of an earlier LWPOLYLINE for one without a count (group 90):
+  // take no more than the vertices pass 1 saw in this one. An empty LWPOLYLINE became a copy
+  // of the one before it, and a second pass starting at it (collect_entities) disagreed.
   void addVertex(const DL_VertexData& d) override {
     Data* s = slot({"LWPOLYLINE", "VERTEX"});
     if (!s) return;
     const Vtx v{{d.x, d.y}, d.bulge};
-    if (auto* p = std::get_if<PolyE>(s)) p->v.push_back(v);
-    else *s = VertexE{v};
+    if (auto* p = std::get_if<PolyE>(s)) {
+      if (p->v.size() < records_[last()].n10) p->v.push_back(v);
+    } else {
+      *s = VertexE{v};
+    }
   }
   void addSpline(const DL_SplineData& d) override {
     if (Data* s = slot({"SPLINE"}))
@@ -238,8 +244,9 @@ size_t offset_of_line(const std::string& text, size_t line) {
 
 }  // namespace
 
-std::optional<size_t> split_record(const Scan& scan) {
-  if (scan.records.size() < kMinRecordsToSplit || scan.model.empty()) return std::nullopt;
+std::optional<size_t> split_record(const Scan& scan, Split split) {
+  if (split == Split::Never || scan.model.empty()) return std::nullopt;
+  if (split == Split::Allowed && scan.records.size() < kMinRecordsToSplit) return std::nullopt;
   const auto& rs = scan.records;
   for (size_t i = std::max<size_t>(scan.model[scan.model.size() / 2], 1);
        i < rs.size() && rs[i].section == Section::Entities; ++i)
@@ -255,9 +262,10 @@ std::optional<size_t> split_record(const Scan& scan) {
 // cut on). Each entity sees the groups it would see in one pass. dxflib's readDxfGroups adds 2
 // to a function-static line count that nothing reads; the two passes race on that count only
 // (Debian's libdxflib 3.26.4: one `addl` to it, and no other static data written while reading).
-Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan) {
+Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan,
+                          Split split_as) {
   std::vector<Data> data(scan.records.size());
-  const std::optional<size_t> planned = split_record(scan);
+  const std::optional<size_t> planned = split_record(scan, split_as);
   bool split = planned.has_value();
   const size_t cut = planned.value_or(0);
   Collector first(scan.records, data, 0), second(scan.records, data, cut);
@@ -286,7 +294,10 @@ Entities collect_entities(const std::string& file, const std::string& text, cons
   const bool all_read = split ? first.groups0() > cut && second.groups0() >= scan.records.size()
                               : first.groups0() >= scan.records.size();
   if (!all_read) throw InputError(file, "", "dxflib read fewer entities than the structure check found");
-  return {std::move(data), first.insunits()};
+  // dxflib keeps the last $INSUNITS it reads, so a split read keeps the second pass's if it saw
+  // one (a header variable past the cut: fuzz_dxf's comparison of one pass with two).
+  const std::optional<int> insunits = split && second.insunits() ? second.insunits() : first.insunits();
+  return {std::move(data), insunits};
 }
 
 }  // namespace kerf::formats::dxf

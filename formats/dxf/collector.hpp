@@ -26,12 +26,14 @@ constexpr size_t kMinRecordsToSplit = 10'000;
 
 // The record at which collect_entities starts its second pass, on another thread: the first
 // from the middle of model space on that is, with the record before it, an entity of the
-// ENTITIES section after which dxflib keeps nothing (collector.cpp, self_contained). None for a
-// drawing of fewer than kMinRecordsToSplit records, or with no such pair.
-std::optional<size_t> split_record(const Scan& scan);
+// ENTITIES section after which dxflib keeps nothing (collector.cpp, self_contained). None with
+// Split::Never, for a drawing of fewer than kMinRecordsToSplit records unless Split::Always,
+// or with no such pair.
+std::optional<size_t> split_record(const Scan& scan, Split split = Split::Allowed);
 
 // Runs dxflib over `text`, the bytes of `file` that `scan` was made of. Throws InputError when
 // its entities and `scan`'s records disagree.
-Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan);
+Entities collect_entities(const std::string& file, const std::string& text, const Scan& scan,
+                          Split split = Split::Allowed);
 
 }  // namespace kerf::formats::dxf

@@ -15,17 +15,45 @@ namespace kerf::formats::dxf {
 using geometry::Point;
 
 using Ext = std::array<double, 3>;  // extrusion direction (group 210/220/230)
-struct LineE { Point a, b; };
-struct ArcE { Point c; double r, a0, a1; bool circle; Ext ext; };
-struct EllipseE { Point c, major; double ratio, t0, t1; Ext ext; };
-struct Vtx { Point p; double bulge; };
-struct PolyE { int flags; Ext ext; std::vector<Vtx> v; };
-struct VertexE { Vtx v; };
+// Each compares exactly (==), for fuzz_dxf, which reads the same bytes on one thread and on two.
+struct LineE {
+  Point a, b;
+  bool operator==(const LineE&) const = default;
+};
+struct ArcE {
+  Point c;
+  double r, a0, a1;
+  bool circle;
+  Ext ext;
+  bool operator==(const ArcE&) const = default;
+};
+struct EllipseE {
+  Point c, major;
+  double ratio, t0, t1;
+  Ext ext;
+  bool operator==(const EllipseE&) const = default;
+};
+struct Vtx {
+  Point p;
+  double bulge;
+  bool operator==(const Vtx&) const = default;
+};
+struct PolyE {
+  int flags;
+  Ext ext;
+  std::vector<Vtx> v;
+  bool operator==(const PolyE&) const = default;
+};
+struct VertexE {
+  Vtx v;
+  bool operator==(const VertexE&) const = default;
+};
 struct SplineE {
   int degree, flags;
   Point t0, t1;
   std::vector<Point> control, fit;
   std::vector<double> weights, knots;
+  bool operator==(const SplineE&) const = default;
 };
 struct InsertE {
   std::string name;
@@ -34,8 +62,13 @@ struct InsertE {
   int cols, rows;
   double col_sp, row_sp;
   Ext ext;
+  bool operator==(const InsertE&) const = default;
 };
-struct BlockE { Point base; int flags; };
+struct BlockE {
+  Point base;
+  int flags;
+  bool operator==(const BlockE&) const = default;
+};
 using Data = std::variant<std::monostate, LineE, ArcE, EllipseE, PolyE, VertexE, SplineE, InsertE,
                           BlockE>;
 

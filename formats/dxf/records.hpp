@@ -15,6 +15,15 @@ namespace kerf::formats::dxf {
 
 enum class Section { None, Header, Classes, Tables, Blocks, Entities, Objects, Other };
 
+// Whether a pass over a large drawing may run in two parts on two threads (the structure scan
+// from 2 MiB, dxflib's from 10^4 records). The result and the error are the same either way:
+// tests/formats/dxf_split_test.cpp and fuzz_dxf compare Always with Never.
+enum class Split {
+  Allowed,  // from the sizes where a second thread pays
+  Never,
+  Always,   // wherever a cut can be found, whatever the size: for the tests and fuzz_dxf
+};
+
 // "HEADER", ..., "another" for an unknown section, "no" for none.
 const char* section_name(Section s);
 // The section a SECTION's name (group 2) opens: Other for a name DXF does not define.
@@ -35,6 +44,8 @@ struct Record {
   // and the groups really present.
   std::map<int, long long> declared;
   size_t n10 = 0, n11 = 0, n40 = 0, n41 = 0;
+
+  friend bool operator==(const Record&, const Record&) = default;
 };
 
 // How messages name a record: "LINE handle 2F (line 120)".
@@ -46,6 +57,8 @@ bool is_sub_record(const std::string& type);
 struct BlockDef {
   size_t record = 0;
   std::vector<size_t> entities;
+
+  friend bool operator==(const BlockDef&, const BlockDef&) = default;
 };
 
 struct Scan {

@@ -484,8 +484,8 @@ std::optional<size_t> guess_cut(const std::string& text) {
 // and its error, if any, is the file's first; if not, the first part scans on alone. Either way
 // the records, warnings and errors are those of one scan (DxfSplit tests).
 Scan scan_groups(const std::string& file, const std::string& text, Split split) {
-  const std::optional<size_t> cut =
-      split == Split::Allowed && text.size() >= kMinBytesToSplit ? guess_cut(text) : std::nullopt;
+  const bool wanted = split == Split::Always || (split == Split::Allowed && text.size() >= kMinBytesToSplit);
+  const std::optional<size_t> cut = wanted ? guess_cut(text) : std::nullopt;
   if (!cut) return Scanner(file, text).run();
   std::atomic<bool> cancel{false};
   std::future<Part> rest;

@@ -12,14 +12,11 @@
 
 namespace kerf::formats::dxf {
 
-// Whether a file of 2 MiB or more may be scanned in two parts on two threads. The records and
-// the error are the same either way (tests/formats/dxf_split_test.cpp compares them).
-enum class Split { Allowed, Never };
-
 // Checks the whole of `text` (the bytes of `file`) and returns its records, or throws
 // InputError naming the line or record and what is wrong. Refuses binary DXF, UTF-16, lines
 // dxflib would split, more than kMaxRecords records, and counts that would put dxflib's
 // arrays out of bounds.
+// `split` (records.hpp): whether it may run in two parts on two threads, from 2 MiB.
 Scan scan_groups(const std::string& file, const std::string& text, Split split = Split::Allowed);
 
 }  // namespace kerf::formats::dxf

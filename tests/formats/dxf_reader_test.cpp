@@ -489,6 +489,19 @@ TEST(DxfEntities, CrLfLineEndingsAndComments) {
 }
 
 // A byte order mark before the first group, then a comment (as some exporters write it).
+// dxflib replays the previous LWPOLYLINE's vertices for one without a count (group 90): an
+// empty LWPOLYLINE after a square was a second square (and "merged 2 loops").
+TEST(DxfEntities, AnEmptyLwPolylineIsNotACopyOfTheOneBefore) {
+  TempDir dir;
+  Dxf dxf;
+  dxf.square(0, 0, 10);
+  dxf.entity("LWPOLYLINE").g(70, 1);
+  const Drawing d = read_dxf(dir.write("empty.dxf", dxf.text()), {});
+  ASSERT_EQ(d.outline.loops.size(), 1u);
+  EXPECT_FALSE(has_warning(d, "merged"));
+  EXPECT_TRUE(has_warning(d, "skipped 1 LWPOLYLINE entity"));
+}
+
 TEST(DxfEntities, AByteOrderMarkBeforeAComment) {
   TempDir dir;
   for (const std::string& head : {std::string(), std::string("999\nmade by a CAD program\n")}) {

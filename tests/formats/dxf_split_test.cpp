@@ -115,6 +115,22 @@ TEST(DxfSplit, ADrawingReadOnTwoThreadsIsItsHalvesReadAlone) {
     ASSERT_TRUE(same_points(split[i], halves[i])) << "loop " << i << ": " << split[i].origin;
 }
 
+// dxflib keeps the last $INSUNITS it reads; one past the cut (here in OBJECTS, as fuzz_dxf
+// made it by copying a piece of the header) is the split read's too.
+TEST(DxfSplit, AnInsunitsPastTheCutIsKeptAsInOnePass) {
+  Dxf dxf(4);
+  for (int i = 0; i < 600; ++i) self_contained_shape(dxf, i);
+  std::string text = dxf.text();
+  text.replace(text.rfind("0\nEOF\n"), 6, "0\nSECTION\n2\nOBJECTS\n0\nDICTIONARY\n9\n$INSUNITS\n70\n1\n0\nENDSEC\n0\nEOF\n");
+  const fd::Scan scan = fd::scan_groups("late.dxf", text, fd::Split::Never);
+  ASSERT_TRUE(fd::split_record(scan, fd::Split::Always).has_value());
+  const fd::Entities one = fd::collect_entities("late.dxf", text, scan, fd::Split::Never);
+  const fd::Entities two = fd::collect_entities("late.dxf", text, scan, fd::Split::Always);
+  EXPECT_EQ(one.insunits, std::optional<int>(1));
+  EXPECT_EQ(two.insunits, one.insunits);
+  EXPECT_TRUE(two.data == one.data);
+}
+
 // --- the structure scan in two parts --------------------------------------------------------
 
 void expect_same_scan(const fd::Scan& a, const fd::Scan& b) {
