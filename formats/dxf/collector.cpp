@@ -141,8 +141,6 @@ class TextBuf : public std::streambuf {
   size_t pos() const { return static_cast<size_t>(gptr() - eback()); }
 };
 
-bool is_entity_section(Section s) { return s == Section::Entities || s == Section::Blocks; }
-
 size_t line_end(const std::string& text, size_t from) {
   const size_t e = text.find('\n', from);
   return e == std::string::npos ? text.size() : e;
@@ -172,7 +170,7 @@ void feed(const std::string& file, const std::string& text, const Range& range, 
   TextBuf buf(text);
   std::istream in(&buf);
   Section section = range.section;
-  Handed kind = Handed::None;  // of the current record, in an entity section (handed.hpp)
+  Handed kind = Handed::None;  // of the current record (handed.hpp)
   bool name_next = false;
   size_t pos = range.pos, line = range.line;
   if (pos == 0 && text.rfind("\xEF\xBB\xBF", 0) == 0) pos = 3;
@@ -185,8 +183,8 @@ void feed(const std::string& file, const std::string& text, const Range& range, 
         parse_int(trim(std::string_view(text).substr(pos, code_end - pos))).value_or(0));
     std::string_view value = std::string_view(text).substr(code_end + 1, value_end - code_end - 1);
     while (!value.empty() && value.back() == '\r') value.remove_suffix(1);
-    if (code == 0 && is_entity_section(section)) kind = handed_kind(value);
-    if (!is_entity_section(section) || is_handed(kind, code)) {
+    if (code == 0) kind = handed_kind(value);
+    if (is_handed(section, kind, code)) {
       if (code == 0) collector.group0();
       buf.seek(pos);
       dxf.readDxfGroups(in, &collector);

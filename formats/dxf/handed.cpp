@@ -72,9 +72,20 @@ Handed handed_kind(std::string_view type) {
   return Handed::None;
 }
 
-bool is_handed(Handed kind, int code) {
-  if (code < 0 || code > kMaxCode) return true;  // the structure check refuses these anyway
-  return table()[static_cast<size_t>(kind)][static_cast<size_t>(code)];
+bool is_handed(Section section, Handed kind, int code) {
+  switch (section) {
+    case Section::None:
+    case Section::Header: return true;
+    case Section::Entities:
+    case Section::Blocks:
+      if (code < 0 || code > kMaxCode) return true;  // the structure check refuses these anyway
+      return table()[static_cast<size_t>(kind)][static_cast<size_t>(code)];
+    case Section::Classes:
+    case Section::Tables:
+    case Section::Objects:
+    case Section::Other: break;
+  }
+  return code == 0;
 }
 
 }  // namespace kerf::formats::dxf

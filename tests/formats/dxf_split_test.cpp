@@ -115,20 +115,41 @@ TEST(DxfSplit, ADrawingReadOnTwoThreadsIsItsHalvesReadAlone) {
     ASSERT_TRUE(same_points(split[i], halves[i])) << "loop " << i << ": " << split[i].origin;
 }
 
-// dxflib keeps the last $INSUNITS it reads; one past the cut (here in OBJECTS, as fuzz_dxf
-// made it by copying a piece of the header) is the split read's too.
+// dxflib keeps the last $INSUNITS it reads: one in a second HEADER past the cut is the split
+// read's too. One in OBJECTS (fuzz_dxf made one by copying a piece of the header there) is not
+// handed to dxflib at all (handed.hpp): the HEADER's counts, either way.
 TEST(DxfSplit, AnInsunitsPastTheCutIsKeptAsInOnePass) {
   Dxf dxf(4);
   for (int i = 0; i < 600; ++i) self_contained_shape(dxf, i);
-  std::string text = dxf.text();
-  text.replace(text.rfind("0\nEOF\n"), 6, "0\nSECTION\n2\nOBJECTS\n0\nDICTIONARY\n9\n$INSUNITS\n70\n1\n0\nENDSEC\n0\nEOF\n");
-  const fd::Scan scan = fd::scan_groups("late.dxf", text, fd::Split::Never);
-  ASSERT_TRUE(fd::split_record(scan, fd::Split::Always).has_value());
-  const fd::Entities one = fd::collect_entities("late.dxf", text, scan, fd::Split::Never);
-  const fd::Entities two = fd::collect_entities("late.dxf", text, scan, fd::Split::Always);
-  EXPECT_EQ(one.insunits, std::optional<int>(1));
-  EXPECT_EQ(two.insunits, one.insunits);
-  EXPECT_TRUE(two.data == one.data);
+  const std::string text = dxf.text();
+  const size_t end = text.rfind("0\nEOF\n");
+  for (const auto& [section, want] : {std::pair{"HEADER", 1}, std::pair{"OBJECTS", 4}}) {
+    SCOPED_TRACE(section);
+    std::string late = text;
+    late.replace(end, 6, std::string("0\nSECTION\n2\n") + section + "\n9\n$INSUNITS\n70\n1\n0\nENDSEC\n0\nEOF\n");
+    const fd::Scan scan = fd::scan_groups("late.dxf", late, fd::Split::Never);
+    ASSERT_TRUE(fd::split_record(scan, fd::Split::Always).has_value());
+    const fd::Entities one = fd::collect_entities("late.dxf", late, scan, fd::Split::Never);
+    const fd::Entities two = fd::collect_entities("late.dxf", late, scan, fd::Split::Always);
+    EXPECT_EQ(one.insunits, std::optional<int>(want));
+    EXPECT_EQ(two.insunits, one.insunits);
+    EXPECT_TRUE(two.data == one.data);
+  }
+}
+
+// A section kerf does not read gets only its group 0s handed to dxflib (handed.hpp): pass 1
+// checks no number there, and dxflib read this CIRCLE's empty radius into a double it never
+// set, so two reads of the file differed (fuzz_dxf).
+TEST(DxfSplit, ASectionKerfDoesNotReadIsOnlyCounted) {
+  const std::string text =
+      "999\nkerf plan {file}\n0\nSECTION\n2\nENTETIIS\n0\nCIRCLE\n10\n5\n20\n5\n40\n\n5\n4M\n0\nENDSEC\n0\nEOF\n";
+  const fd::Scan scan = fd::scan_groups("other.dxf", text, fd::Split::Never);
+  ASSERT_EQ(scan.records.size(), 4u);  // SECTION, CIRCLE, ENDSEC, EOF
+  const fd::Entities one = fd::collect_entities("other.dxf", text, scan, fd::Split::Never);
+  const auto* circle = std::get_if<fd::ArcE>(&one.data.at(1));
+  ASSERT_NE(circle, nullptr);
+  EXPECT_EQ(circle->r, 0.0);  // dxflib's default: no group 40 handed
+  EXPECT_EQ(circle->c, (Point{0, 0}));
 }
 
 // --- the structure scan in two parts --------------------------------------------------------
