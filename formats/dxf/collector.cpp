@@ -109,9 +109,15 @@ class Collector : public DL_CreationAdapter {
     }
     const Record& r = records_[last()];
     for (const char* t : types)
-      if (r.type == t) return &data_[last()];
+      if (r.type == t) return drawn(r) ? &data_[last()] : nullptr;
     if (!mismatch_) mismatch_ = "dxflib and the structure check disagree at " + describe(r);
     return nullptr;
+  }
+  // Only ENTITIES and BLOCKS are drawn. Elsewhere dxflib is handed no group but 0 (handed.hpp)
+  // and may fill a record with what an earlier one left: an LWPOLYLINE in OBJECTS got the last
+  // one's vertices, so a read split after that one differed (fuzz_dxf). Nothing is kept.
+  static bool drawn(const Record& r) {
+    return r.section == Section::Entities || r.section == Section::Blocks;
   }
   SplineE* spline() {
     if (started_ < 2 || last() >= records_.size()) return nullptr;

@@ -134,7 +134,7 @@ TEST_F(MaxMemory, ALargeDxfUnderEveryLimitIsReadOrRefused) {
   // kerf plan's own threads too (the planner's coverage report, the outputs, -j 2): with the
   // 3 MB drawing, a limit from 136 to 144 MiB once ended it in "Resource temporarily
   // unavailable". Two samples side by side, around where they begin to fit: each file is
-  // planned or refused in the one message.
+  // planned or refused as out of memory.
   int planned = 0;
   for (int mib = 86; mib <= 116; mib += 2) {
     fs::remove_all(out_ / "plans");
@@ -146,10 +146,10 @@ TEST_F(MaxMemory, ALargeDxfUnderEveryLimitIsReadOrRefused) {
     }
     EXPECT_EQ(r.status, 1) << mib << " MiB: " << r.out;
     std::istringstream lines(r.out);
+    // The report's renderer words its own ("report: cannot finish the surface: out of memory").
     for (std::string line; std::getline(lines, line);) {
       if (line.rfind("kerf plan: error: ", 0) != 0) continue;
-      EXPECT_NE(line.find(": out of memory: it needs more than --max-memory allows"), std::string::npos)
-          << mib << " MiB: " << line;
+      EXPECT_NE(line.find("out of memory"), std::string::npos) << mib << " MiB: " << line;
     }
   }
   EXPECT_GT(planned, 0);

@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "formats/dxf/collector.hpp"
@@ -137,19 +138,29 @@ TEST(DxfSplit, AnInsunitsPastTheCutIsKeptAsInOnePass) {
   }
 }
 
-// A section kerf does not read gets only its group 0s handed to dxflib (handed.hpp): pass 1
-// checks no number there, and dxflib read this CIRCLE's empty radius into a double it never
-// set, so two reads of the file differed (fuzz_dxf).
-TEST(DxfSplit, ASectionKerfDoesNotReadIsOnlyCounted) {
-  const std::string text =
+// A section kerf does not read gets only its group 0s handed to dxflib, and keeps no entity
+// data (handed.hpp, collector.cpp). Pass 1 checks no number there, and dxflib read this
+// CIRCLE's empty radius into a double it never set, so two reads of the file differed; an
+// LWPOLYLINE in OBJECTS got the vertices of the last one dxflib had read, so a read split after
+// that one differed (both fuzz_dxf).
+TEST(DxfSplit, ASectionKerfDoesNotReadKeepsNoData) {
+  const std::string other =
       "999\nkerf plan {file}\n0\nSECTION\n2\nENTETIIS\n0\nCIRCLE\n10\n5\n20\n5\n40\n\n5\n4M\n0\nENDSEC\n0\nEOF\n";
-  const fd::Scan scan = fd::scan_groups("other.dxf", text, fd::Split::Never);
+  const fd::Scan scan = fd::scan_groups("other.dxf", other, fd::Split::Never);
   ASSERT_EQ(scan.records.size(), 4u);  // SECTION, CIRCLE, ENDSEC, EOF
-  const fd::Entities one = fd::collect_entities("other.dxf", text, scan, fd::Split::Never);
-  const auto* circle = std::get_if<fd::ArcE>(&one.data.at(1));
-  ASSERT_NE(circle, nullptr);
-  EXPECT_EQ(circle->r, 0.0);  // dxflib's default: no group 40 handed
-  EXPECT_EQ(circle->c, (Point{0, 0}));
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(
+      fd::collect_entities("other.dxf", other, scan, fd::Split::Never).data.at(1)));
+
+  Dxf dxf;
+  for (int i = 0; i < 600; ++i) self_contained_shape(dxf, i);
+  std::string text = dxf.text();
+  text.replace(text.rfind("0\nEOF\n"), 6,
+               "0\nSECTION\n2\nOBJECTS\n0\nLWPOLYLINE\n90\n2\n10\n0\n20\n0\n10\n5\n20\n5\n0\nENDSEC\n0\nEOF\n");
+  const fd::Scan s = fd::scan_groups("objects.dxf", text, fd::Split::Never);
+  const fd::Entities one = fd::collect_entities("objects.dxf", text, s, fd::Split::Never);
+  const fd::Entities two = fd::collect_entities("objects.dxf", text, s, fd::Split::Always);
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(one.data.at(s.records.size() - 3)));
+  EXPECT_TRUE(two.data == one.data);
 }
 
 // --- the structure scan in two parts --------------------------------------------------------
